@@ -14,6 +14,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Ceres 2.1 REQUIRED)
 
 # Compile options shared by every target of the project (no global flags).
 add_library(ringsim_warnings INTERFACE)
@@ -33,12 +34,13 @@ file(GLOB_RECURSE RINGSIM_CORE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/film/*.cpp
   ${PROJECT_SOURCE_DIR}/src/reynolds/*.cpp
   ${PROJECT_SOURCE_DIR}/src/cycle/*.cpp
-  ${PROJECT_SOURCE_DIR}/src/io/*.cpp)
+  ${PROJECT_SOURCE_DIR}/src/io/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/inverse/*.cpp)
 add_library(ringsim_core ${RINGSIM_CORE_SOURCES})
 target_include_directories(ringsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(ringsim_core
   PUBLIC Eigen3::Eigen ringsim_warnings
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Ceres::ceres)
 
 # The command-line program: a thin user of the library.
 file(GLOB RINGSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)

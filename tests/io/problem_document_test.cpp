@@ -1,0 +1,89 @@
+// ProblemDocument: in-place edits keep the file, set the numbers, and let the
+// loader report a broken rule at the edited line.
+#include "ringsim/io/problem_document.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io_test_util.hpp"
+
+namespace ringsim::io {
+namespace {
+
+using testing::ExpectInputError;
+using testing::kMinimal;
+
+ProblemDocument Minimal() { return ProblemDocument::FromText(kMinimal, "min.toml", ""); }
+
+TEST(ProblemDocument, ReadsWrittenAndDefaultedNumbers) {
+  const ProblemDocument doc = Minimal();
+  EXPECT_EQ(doc.Number("ring.tangential_tension_N"), 12.0);
+  EXPECT_EQ(doc.Number("engine.speed_rpm"), 1500.0);
+  // Absent from the file: the loader's default (ContactSpec, seed value).
+  EXPECT_GT(doc.Number("contact.eyring_stress_MPa"), 0.0);
+  EXPECT_TRUE(doc.IsInteger("solver.nodes"));
+  EXPECT_FALSE(doc.IsInteger("ring.face_width_mm"));
+}
+
+TEST(ProblemDocument, SetReplacesTheValueInPlace) {
+  ProblemDocument doc = Minimal();
+  doc.SetNumber("ring.tangential_tension_N", 9.5);
+  EXPECT_EQ(doc.Number("ring.tangential_tension_N"), 9.5);
+  EXPECT_NE(doc.text().find("tangential_tension_N = 9.5\n"), std::string::npos) << doc.text();
+  EXPECT_EQ(doc.Build().ring.tangential_tension_N, 9.5);
+  // Everything else is untouched: only that line differs.
+  EXPECT_EQ(testing::Replace(kMinimal, "tangential_tension_N = 12", "tangential_tension_N = 9.5"),
+            doc.text());
+}
+
+TEST(ProblemDocument, SetKeepsCommentsAndHandlesUnicodeBeforeTheValue) {
+  const std::string text = testing::Replace(kMinimal, "face_width_mm = 1.2\n",
+                                            "\"face_width_mm\" = 1.2  # µm-scale comment ±\n");
+  ProblemDocument doc = ProblemDocument::FromText("# é ü µ\n" + text, "u.toml", "");
+  doc.SetNumber("ring.face_width_mm", 1.5);
+  EXPECT_NE(doc.text().find("\"face_width_mm\" = 1.5  # µm-scale comment ±\n"), std::string::npos)
+      << doc.text();
+  EXPECT_DOUBLE_EQ(doc.Build().ring.face_width_m, 1.5e-3);
+}
+
+TEST(ProblemDocument, SetAddsAMissingKeyToItsSection) {
+  ProblemDocument doc = Minimal();
+  doc.SetNumber("ring.radial_width_mm", 3.5);  // [ring] exists, key absent
+  doc.SetNumber("contact.eyring_stress_MPa", 2.5);  // no [contact] section
+  doc.SetNumber("ring.profile.offset_um", 1.25);
+  const cycle::Problem p = doc.Build();
+  EXPECT_DOUBLE_EQ(p.ring.radial_width_m, 3.5e-3);
+  EXPECT_DOUBLE_EQ(p.contact.eyring_stress_Pa, 2.5e6);
+  EXPECT_DOUBLE_EQ(p.ring.profile.offset_m, 1.25e-6);
+  // Numbers already there did not move.
+  EXPECT_EQ(p.ring.tangential_tension_N, 12.0);
+}
+
+TEST(ProblemDocument, UnknownOrNonNumericKeysAreRejected) {
+  ProblemDocument doc = Minimal();
+  ExpectInputError([&] { (void)doc.Number("ring.no_such_key"); }, 0,
+                   {"min.toml", "ring.no_such_key", "is not a key of this problem"});
+  ExpectInputError([&] { doc.SetNumber("solver.method", 1.0); }, -1,
+                   {"solver.method", "is not a number"});
+  ExpectInputError([&] { doc.SetNumber("ring.face_width_mm", std::nan("")); }, 0,
+                   {"ring.face_width_mm", "nan is not a finite number"});
+}
+
+TEST(ProblemDocument, ABrokenRuleIsReportedAtTheEditedLine) {
+  ProblemDocument doc = Minimal();
+  doc.SetNumber("ring.face_width_mm", -1.0);
+  ExpectInputError([&] { (void)doc.Build(); }, 8, {"min.toml:8", "ring.face_width_mm", "-1"});
+}
+
+TEST(ProblemDocument, LiteralOverridesForOperatingPoints) {
+  ProblemDocument doc = Minimal();
+  doc.SetLiteral("engine.speed_rpm", "2000");
+  doc.SetLiteral("solver.method", "\"sor\"");
+  const cycle::Problem p = doc.Build();
+  EXPECT_EQ(p.engine.speed_rpm, 2000.0);
+  EXPECT_EQ(p.reynolds.method, reynolds::Method::kSor);
+}
+
+}  // namespace
+}  // namespace ringsim::io
