@@ -54,6 +54,10 @@ CsvTable CsvTable::Parse(std::string_view text, const std::string& file_label) {
   table.file_ = file_label;
   int line_no = 0;
   std::size_t pos = 0;
+  // Spreadsheets often write a UTF-8 byte order mark; it would otherwise
+  // become part of the first column's name.
+  constexpr std::string_view kBom = "\xEF\xBB\xBF";
+  if (text.substr(0, kBom.size()) == kBom) pos = kBom.size();
   while (pos < text.size()) {
     const auto eol = text.find('\n', pos);
     const std::string_view raw =
@@ -61,7 +65,12 @@ CsvTable CsvTable::Parse(std::string_view text, const std::string& file_label) {
     pos = eol == std::string_view::npos ? text.size() : eol + 1;
     ++line_no;
     const std::string_view line = Trim(raw);
-    if (line.empty() || line.front() == '#') continue;
+    if (line.empty()) continue;
+    if (line.front() == '#') {
+      if (table.names_.empty())
+        table.leading_comments_.push_back({line_no, std::string(Trim(line.substr(1)))});
+      continue;
+    }
     const auto cells = SplitCells(line);
 
     if (table.names_.empty()) {  // the header row
@@ -94,7 +103,8 @@ CsvTable CsvTable::Parse(std::string_view text, const std::string& file_label) {
       const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
       if (digits.empty() || ec == std::errc::invalid_argument || end != digits.data() + digits.size())
         throw InputError(file_label, line_no, table.names_[i],
-                         "'" + std::string(cell) + "' is not a number");
+                         "'" + std::string(cell) + "' is not a number" +
+                             (cell.empty() ? " (empty cell)" : ""));
       if (ec == std::errc::result_out_of_range || !std::isfinite(value))
         throw InputError(file_label, line_no, table.names_[i],
                          "'" + std::string(cell) + "' is not a finite number");

@@ -26,6 +26,21 @@ TEST(CsvTable, ReadsColumnsSkippingCommentsAndBlankLines) {
   EXPECT_EQ(t.Column("b_bar")[1], 4.0);
 }
 
+TEST(CsvTable, KeepsTheCommentsAboveTheHeaderOnly) {
+  const CsvTable t = CsvTable::Parse("#  first  \r\n\n# k = v\na\n# below\n1\n", "c.csv");
+  ASSERT_EQ(t.leading_comments().size(), 2u);
+  EXPECT_EQ(t.leading_comments()[0].line, 1);
+  EXPECT_EQ(t.leading_comments()[0].text, "first");
+  EXPECT_EQ(t.leading_comments()[1].line, 3);
+  EXPECT_EQ(t.leading_comments()[1].text, "k = v");
+}
+
+TEST(CsvTable, SkipsAByteOrderMark) {
+  const CsvTable t = CsvTable::Parse("\xEF\xBB\xBF" "crank_deg,p\n0,1\n", "bom.csv");
+  EXPECT_TRUE(t.HasColumn("crank_deg"));
+  EXPECT_EQ(t.header_line(), 1);
+}
+
 TEST(CsvTable, RequireSiPicksTheUnitAndConverts) {
   const CsvTable t = CsvTable::Read(kDataDir + "/trace_kpa.csv");
   const auto p = t.RequireSi({{"pressure_Pa", 1.0}, {"pressure_kPa", 1e3}, {"pressure_bar", 1e5}});

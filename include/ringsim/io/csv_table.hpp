@@ -4,7 +4,9 @@
 // start with '#' (after optional blanks) and blank lines are skipped anywhere;
 // cells are comma separated and trimmed; every cell must parse fully as a
 // finite double. Errors are InputError(file, line, column, reason), e.g.
-// "pressure.csv:17: pressure_bar: 'abc' is not a number".
+// "pressure.csv:17: pressure_bar: 'abc' is not a number". The comments above
+// the header are kept (provenance, metadata of measured traces); a UTF-8 byte
+// order mark at the start (spreadsheet exports) is skipped.
 #include <cstddef>
 #include <initializer_list>
 #include <string>
@@ -35,6 +37,14 @@ class CsvTable {
   /// 1-based line in the file of data row `row` (0-based).
   int line_of_row(std::size_t row) const { return row_lines_.at(row); }
 
+  /// A comment line above the header: its 1-based line and its text after
+  /// the '#', trimmed. Comments below the header are skipped, not kept.
+  struct Comment {
+    int line = 0;
+    std::string text;
+  };
+  const std::vector<Comment>& leading_comments() const { return leading_comments_; }
+
   bool HasColumn(std::string_view name) const;
   /// The values of a column as written; InputError naming the columns present
   /// if it is missing.
@@ -57,6 +67,7 @@ class CsvTable {
   std::vector<std::string> names_;
   std::vector<std::vector<double>> columns_;
   std::vector<int> row_lines_;
+  std::vector<Comment> leading_comments_;
 };
 
 }  // namespace ringsim::io
