@@ -13,7 +13,8 @@ foreach(module IN LISTS RINGSIM_TEST_MODULES)
   endif()
   set(target test_${module})
   add_executable(${target} ${module_sources})
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
+  # White-box tests may include the modules' private headers (src/<module>/*.hpp).
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${target} PRIVATE ringsim_core nlohmann_json::nlohmann_json GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     RINGSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

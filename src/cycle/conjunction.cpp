@@ -91,6 +91,7 @@ ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
   const auto& h = ws.h_node_m;
   const auto& asp = model.asperity();
   const double U = c.sliding_m_s;
+  const double p_cav = model.problem().reynolds.cavitation_pressure_Pa;
   ConjunctionOutputs out;
 
   // Flow direction: oil is entrained from the upstream edge (SPEC §1, u = U/2).
@@ -101,16 +102,28 @@ ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
   // Viscous friction, SPEC §5: signed wall shear on the ring face
   // τ = η U/h − (h/2) ∂p/∂x over the lubricated area (1 − A_e/A). In a
   // Swift–Stieber cavitated zone the film is striated: the Couette part acts
-  // on the fraction θ = h_r/h carried on from the last full-film node
-  // upstream (the steady mass-conserving fraction), the Poiseuille part is 0.
+  // on the fraction θ = h_r/h carried on from the rupture point (the steady
+  // mass-conserving fraction), and ∂p/∂x = 0 makes the Poiseuille part
+  // vanish by itself. h_r is the film at the rupture point x_r located inside
+  // its cell (the Reynolds exit p − p_cav ≈ c (x_r − x)², so √(p − p_cav) is
+  // linear in x), not at the last full-film node: x_r moves continuously
+  // with the film, so friction has no jump when a node changes state (the
+  // calibration differentiates it).
   auto& theta = ws.film_fraction;
   theta.assign(n, 1.0);
-  double h_last_full = h[first];
+  double h_r = h[first];
   for (int i = first;; i += dir) {
     if (rs.cavitated[i]) {
-      theta[i] = std::min(1.0, h_last_full / h[i]);
-    } else {
-      h_last_full = h[i];
+      const int a = i - dir;  // upstream neighbour
+      if (i != first && !rs.cavitated[a]) {
+        const int b = a - dir;
+        const double s_a = std::sqrt(std::max(0.0, p[a] - p_cav));
+        const double s_b =
+            b >= 0 && b < n && !rs.cavitated[b] ? std::sqrt(std::max(0.0, p[b] - p_cav)) : 0.0;
+        const double frac = s_a == 0.0 ? 0.0 : (s_b > s_a ? std::min(1.0, s_a / (s_b - s_a)) : 1.0);
+        h_r = h[a] + frac * (h[i] - h[a]);
+      }
+      theta[i] = std::min(1.0, h_r / h[i]);
     }
     if (i == last) break;
   }
@@ -121,7 +134,7 @@ ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
   };
   out.friction_viscous_N_per_m = Integrate(n, dx, [&](int i) {
     const double couette = rs.eta_Pa_s[i] * U / h[i] * theta[i];
-    const double poiseuille = rs.cavitated[i] ? 0.0 : -0.5 * h[i] * dpdx(i);
+    const double poiseuille = -0.5 * h[i] * dpdx(i);
     return (1.0 - asp.AreaFraction(h[i])) * (couette + poiseuille);
   });
   // Boundary friction (Eq. 25) acts along the sliding direction of the liner
