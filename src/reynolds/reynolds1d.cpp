@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ringsim/common/input_error.hpp"
+#include "projected_tridiagonal.hpp"
 #include "tridiagonal.hpp"
 
 namespace ringsim::reynolds {
@@ -106,6 +107,29 @@ void InitialGuess(const Reynolds1DInput& in, double p_cav, Reynolds1DWorkspace& 
   }
 }
 
+/// The split node of a direct complementarity step (projected_tridiagonal.hpp):
+/// when the cavitated set of the current iterate is one block, its most
+/// strongly cavitated node (largest F_i/A_ii − (p_i − p_cav)), which is
+/// the most likely to stay cavitated; −1 when the set is empty or not one
+/// block (then the active-set step is used).
+int SplitNode(const Reynolds1DWorkspace& ws, int n, double p_cav) {
+  int first = -1, last = -1;
+  for (int i = 1; i + 1 < n; ++i) {
+    if (!ws.cavitated[i]) continue;
+    if (first < 0) first = i;
+    else if (last != i - 1) return -1;  // a second block
+    last = i;
+  }
+  if (first < 0) return -1;
+  int best = first;
+  double depth = -INFINITY;
+  for (int i = first; i <= last; ++i) {
+    const double d = ws.residual[i] / ws.a_diag[i] - (ws.p_Pa[i] - p_cav);
+    if (d > depth) depth = d, best = i;
+  }
+  return best;
+}
+
 /// Semismooth Newton / primal–dual active-set method (Hintermüller, Ito &
 /// Kunisch 2002) on the natural residual min(p − p_cav, F(p)/A_ii): node i
 /// is cavitated when F_i > A_ii (p_i − p_cav). For a fixed set and constant
@@ -125,7 +149,13 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
   // From a cold start the cavitated set's edge can move one node per side
   // per iteration, so the limit grows with the grid; warm starts need 1–3.
   const int limit = std::max(opt.max_iterations, n);
+  // The direct step assumes an M-matrix; the Newton Jacobian of a strongly
+  // pressure-dependent rheology may not be one, so after a few iterations
+  // without convergence the plain active-set steps take over (they converge
+  // from anywhere, if slowly).
+  constexpr int kProjectedIterations = 8;
   for (int it = 0; it < limit; ++it) {
+    const bool projected_steps = it < kProjectedIterations;
     if (it == 0 || nonlinear) {
       UpdateProperties(iso, ws);
       Assemble(g, in, ws, /*jacobian=*/nonlinear);
@@ -166,10 +196,30 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
       s.converged = true;
       return s;
     }
-    // Newton step δ: cavitated rows pin p + δ = p_cav, free rows J δ = −F;
-    // the edges are Dirichlet (δ = 0).
+    // Newton step δ. Dirichlet edges: δ = 0.
     ws.p_prev = ws.p_Pa;
     have_previous = true;
+    const int split = projected_steps ? SplitNode(ws, n, p_cav) : -1;
+    if (split > 0) {
+      // One cavitated block: solve the linearised complementarity problem
+      // p + δ ≥ p_cav, F + J δ ≥ 0 directly, which places both edges of the
+      // block at once (projected_tridiagonal.hpp).
+      for (int i = 1; i + 1 < n; ++i) {
+        ws.t_lower[i] = ws.lower[i];
+        ws.t_upper[i] = ws.upper[i];
+        ws.t_diag[i] = ws.diag[i];
+        ws.t_rhs[i] = -ws.residual[i];
+        ws.t_bound[i] = p_cav - ws.p_Pa[i];
+      }
+      ws.t_lower[1] = 0.0;
+      ws.t_upper[n - 2] = 0.0;
+      detail::SolveSplitProjected(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.t_bound, 1, n - 2,
+                                  split, ws.scratch);
+      for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.scratch[i];
+      s.iterations = it + 1;
+      continue;
+    }
+    // Active-set step: cavitated rows pin p + δ = p_cav, free rows J δ = −F.
     for (int i = 1; i + 1 < n; ++i) {
       if (ws.cavitated[i]) {
         ws.t_lower[i] = ws.t_upper[i] = 0.0;
@@ -236,7 +286,7 @@ Reynolds1DSummary SolveSor(const Grid1D& g, const lubricant::Lubricant& oil,
 void Reynolds1DWorkspace::Resize(int nodes) {
   if (static_cast<int>(p_Pa.size()) == nodes) return;
   for (auto* v : {&p_Pa, &rho_kg_m3, &eta_Pa_s, &drho_dp, &dlneta_dp, &thinning, &residual, &a_diag, &lower,
-                  &diag, &upper, &rhs, &t_diag, &t_rhs, &t_upper, &p_prev, &t_lower, &scratch})
+                  &diag, &upper, &rhs, &t_diag, &t_rhs, &t_upper, &p_prev, &t_lower, &t_bound, &scratch})
     v->assign(nodes, 0.0);
   k_face.assign(nodes - 1, 0.0);
   couette_face.assign(nodes - 1, 0.0);

@@ -60,6 +60,7 @@ struct Reynolds1DWorkspace {
   std::vector<double> lower, diag, upper, rhs;
   std::vector<double> a_diag;     ///< diagonal of A (scales the natural residual)
   std::vector<double> t_lower, t_diag, t_rhs, t_upper;  ///< Thomas-solve scratch
+  std::vector<double> t_bound;    ///< lower bound p_cav − p of a direct complementarity step
   std::vector<double> p_prev, scratch;
 };
 
