@@ -57,7 +57,7 @@ void BM_ReynoldsLcpWarm(benchmark::State& s) { Solve(s, ringsim::reynolds::Metho
 void BM_ReynoldsSorWarm(benchmark::State& s) { Solve(s, ringsim::reynolds::Method::kSor, true); }
 BENCHMARK(BM_ReynoldsLcpCold)->Arg(200)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReynoldsSorCold)->Arg(200)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ReynoldsLcpWarm)->RangeMultiplier(2)->Range(50, 3200)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ReynoldsLcpWarm)->Arg(200)->RangeMultiplier(2)->Range(50, 3200)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ReynoldsSorWarm)->Arg(200)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -24,40 +24,47 @@ namespace ringsim::reynolds::detail {
 
 /// x[first−1] and x[last+1] are known and already folded into rhs (and the
 /// couplings lower[first], upper[last] zeroed) by the caller. diag and rhs
-/// are overwritten; the solution is written into x[first..last].
+/// are overwritten; the solution is written into x[first..last]. The two
+/// sides are independent recurrences and run interleaved (as the twisted
+/// Thomas solve in tridiagonal.hpp), pivots stored as reciprocals.
 inline void SolveSplitProjected(const std::vector<double>& lower, std::vector<double>& diag,
                                 const std::vector<double>& upper, std::vector<double>& rhs,
                                 const std::vector<double>& lo, int first, int last, int split,
                                 std::vector<double>& x) {
   x[split] = lo[split];
-  // Side [first, split−1]: free at `first`. Forward elimination, then
-  // projected back substitution from the node next to `split`.
-  if (split > first) {
-    rhs[split - 1] -= upper[split - 1] * x[split];
-    for (int i = first + 1; i < split; ++i) {
-      const double m = lower[i] / diag[i - 1];
-      diag[i] -= m * upper[i - 1];
-      rhs[i] -= m * rhs[i - 1];
+  const int n_left = split - first, n_right = last - split;
+  const int n = std::max(n_left, n_right);
+  // Elimination: side [first, split−1] from `first` (its free end) down,
+  // side [split+1, last] from `last` up.
+  for (int k = 0; k < n; ++k) {
+    if (k < n_left) {
+      const int i = first + k;
+      if (k > 0) {
+        const double m = lower[i] * diag[i - 1];
+        diag[i] -= m * upper[i - 1];
+        rhs[i] -= m * rhs[i - 1];
+      }
+      diag[i] = 1.0 / diag[i];
     }
-    double next = x[split];
-    for (int i = split - 1; i >= first; --i) {
-      const double upper_term = i == split - 1 ? 0.0 : upper[i] * next;
-      next = x[i] = std::max(lo[i], (rhs[i] - upper_term) / diag[i]);
+    if (k < n_right) {
+      const int j = last - k;
+      if (k > 0) {
+        const double m = upper[j] * diag[j + 1];
+        diag[j] -= m * lower[j + 1];
+        rhs[j] -= m * rhs[j + 1];
+      }
+      diag[j] = 1.0 / diag[j];
     }
   }
-  // Side [split+1, last]: free at `last`. Backward elimination, then
-  // projected forward substitution from the node next to `split`.
-  if (split < last) {
-    rhs[split + 1] -= lower[split + 1] * x[split];
-    for (int i = last - 1; i > split; --i) {
-      const double m = upper[i] / diag[i + 1];
-      diag[i] -= m * lower[i + 1];
-      rhs[i] -= m * rhs[i + 1];
+  // Projected substitution outward from `split` (the active end of both).
+  for (int k = 1; k <= n; ++k) {
+    if (k <= n_left) {
+      const int i = split - k;
+      x[i] = std::max(lo[i], (rhs[i] - upper[i] * x[i + 1]) * diag[i]);
     }
-    double previous = x[split];
-    for (int i = split + 1; i <= last; ++i) {
-      const double lower_term = i == split + 1 ? 0.0 : lower[i] * previous;
-      previous = x[i] = std::max(lo[i], (rhs[i] - lower_term) / diag[i]);
+    if (k <= n_right) {
+      const int j = split + k;
+      x[j] = std::max(lo[j], (rhs[j] - lower[j] * x[j - 1]) * diag[j]);
     }
   }
 }

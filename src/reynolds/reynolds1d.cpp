@@ -5,85 +5,17 @@
 #include <cmath>
 
 #include "ringsim/common/input_error.hpp"
+#include "assembly.hpp"
 #include "projected_tridiagonal.hpp"
 #include "tridiagonal.hpp"
 
 namespace ringsim::reynolds {
 namespace {
 
-bool PressureDependent(const lubricant::Lubricant& oil) {
-  const auto& s = oil.spec();
-  return s.viscosity_model != lubricant::ViscosityModel::kIsoviscous ||
-         s.density_model != lubricant::DensityModel::kConstant;
-}
-
-/// Cross shear-thinning factor η/μ1 per node at the Couette shear rate |U|/h
-/// (SPEC §4; linear in μ1, so it does not change with pressure).
-void UpdateThinning(const lubricant::Lubricant& oil, const Reynolds1DInput& in,
-                    Reynolds1DWorkspace& ws) {
-  const int n = static_cast<int>(ws.p_Pa.size());
-  const double rate = std::abs(in.sliding_m_s);
-  for (int i = 0; i < n; ++i)
-    ws.thinning[i] = oil.spec().shear_thinning ? oil.ShearThinned_Pa_s(1.0, rate / in.h_node_m[i]) : 1.0;
-}
-
-/// Node properties η, ρ and their pressure derivatives at the current
-/// pressure (isothermal conjunction, SPEC §4).
-void UpdateProperties(const lubricant::IsothermalOil& oil, Reynolds1DWorkspace& ws) {
-  const int n = static_cast<int>(ws.p_Pa.size());
-  for (int i = 0; i < n; ++i) {
-    double mu1;
-    oil.Viscosity(ws.p_Pa[i], &mu1, &ws.dlneta_dp[i]);
-    ws.eta_Pa_s[i] = mu1 * ws.thinning[i];
-    oil.Density(ws.p_Pa[i], &ws.rho_kg_m3[i], &ws.drho_dp[i]);
-  }
-}
-
-/// Finite-volume rows of F(p) = A p − b for the interior nodes: the negated
-/// mass balance of each control volume, (flux out − flux in) + dx ∂t(ρh).
-/// With `jacobian`, lower/diag/upper receive ∂F/∂p including the pressure
-/// dependence of ρ and η (Newton); otherwise A (Picard, as SOR uses it).
-void Assemble(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWorkspace& ws, bool jacobian) {
-  const int n = g.nodes();
-  const double dx = g.dx_m;
-  const double u = in.entrainment_m_s;
-  for (int f = 0; f + 1 < n; ++f) {
-    const double h = in.h_face_m[f];
-    const double rho_over_eta =
-        0.5 * (ws.rho_kg_m3[f] / ws.eta_Pa_s[f] + ws.rho_kg_m3[f + 1] / ws.eta_Pa_s[f + 1]);
-    ws.k_face[f] = rho_over_eta * h * h * h / 12.0;
-    ws.couette_face[f] = u * 0.5 * (ws.rho_kg_m3[f] + ws.rho_kg_m3[f + 1]) * h;
-  }
-  const bool squeeze = in.dt_s > 0.0;
-  const auto& p = ws.p_Pa;
-  for (int i = 1; i + 1 < n; ++i) {
-    const double km = ws.k_face[i - 1], kp = ws.k_face[i];
-    ws.lower[i] = -km / dx;
-    ws.upper[i] = -kp / dx;
-    ws.diag[i] = ws.a_diag[i] = (km + kp) / dx;
-    double b = -(ws.couette_face[i] - ws.couette_face[i - 1]);
-    if (squeeze) b -= dx * (ws.rho_kg_m3[i] * in.h_node_m[i] - in.rho_h_old_kg_m2[i]) / in.dt_s;
-    ws.rhs[i] = b;
-    ws.residual[i] = ws.diag[i] * p[i] + ws.lower[i] * p[i - 1] + ws.upper[i] * p[i + 1] - b;
-  }
-  if (!jacobian) return;
-  // d(ρ/η)/dp_j = (ρ/η)_j (ρ'_j/ρ_j − d ln η_j/dp): the face conductances
-  // depend on both neighbours, the Couette fluxes through ρ, the squeeze
-  // term through ρ_i — all within the tridiagonal pattern.
-  auto dm = [&](int j) {
-    return ws.rho_kg_m3[j] / ws.eta_Pa_s[j] * (ws.drho_dp[j] / ws.rho_kg_m3[j] - ws.dlneta_dp[j]);
-  };
-  for (int i = 1; i + 1 < n; ++i) {
-    const double hm = in.h_face_m[i - 1], hp = in.h_face_m[i];
-    const double cm = hm * hm * hm / 24.0, cp = hp * hp * hp / 24.0;  // ½ h³/12
-    const double gm = (p[i] - p[i - 1]) / dx, gp = (p[i] - p[i + 1]) / dx;
-    const double dmi = dm(i);
-    ws.lower[i] += dm(i - 1) * cm * gm - 0.5 * u * ws.drho_dp[i - 1] * hm;
-    ws.upper[i] += dm(i + 1) * cp * gp + 0.5 * u * ws.drho_dp[i + 1] * hp;
-    ws.diag[i] += dmi * (cm * gm + cp * gp) + 0.5 * u * ws.drho_dp[i] * (hp - hm);
-    if (squeeze) ws.diag[i] += dx * ws.drho_dp[i] * in.h_node_m[i] / in.dt_s;
-  }
-}
+using detail::Assemble;
+using detail::PressureDependent;
+using detail::UpdateProperties;
+using detail::UpdateThinning;
 
 /// Seed Eq. 20 on pressures relative to p_cav (the seed works in gauge). The
 /// denominator is floored at 1 Pa per node so that a film at the cavitation
@@ -144,6 +76,7 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
   const bool nonlinear = PressureDependent(oil);
   const lubricant::IsothermalOil iso = oil.AtTemperature(in.temperature_K);
   UpdateThinning(oil, in, ws);
+  detail::BeginProperties(oil, iso, ws);
   Reynolds1DSummary s;
   bool have_previous = false;  // p_prev holds the previous iterate
   // From a cold start the cavitated set's edge can move one node per side
@@ -254,6 +187,7 @@ Reynolds1DSummary SolveSor(const Grid1D& g, const lubricant::Lubricant& oil,
   const bool nonlinear = PressureDependent(oil);
   const lubricant::IsothermalOil iso = oil.AtTemperature(in.temperature_K);
   UpdateThinning(oil, in, ws);
+  detail::BeginProperties(oil, iso, ws);
   Reynolds1DSummary s;
   for (int sweep = 0; sweep < opt.sor_max_sweeps; ++sweep) {
     if (sweep == 0 || nonlinear) {
@@ -286,8 +220,10 @@ Reynolds1DSummary SolveSor(const Grid1D& g, const lubricant::Lubricant& oil,
 void Reynolds1DWorkspace::Resize(int nodes) {
   if (static_cast<int>(p_Pa.size()) == nodes) return;
   for (auto* v : {&p_Pa, &rho_kg_m3, &eta_Pa_s, &drho_dp, &dlneta_dp, &thinning, &residual, &a_diag, &lower,
-                  &diag, &upper, &rhs, &t_diag, &t_rhs, &t_upper, &p_prev, &t_lower, &t_bound, &scratch})
+                  &diag, &upper, &rhs, &t_diag, &t_rhs, &t_upper, &p_prev, &t_lower, &t_bound, &scratch,
+                  &rho_over_eta, &d_rho_over_eta_dp, &p_properties_Pa})
     v->assign(nodes, 0.0);
+  properties_valid = false;
   k_face.assign(nodes - 1, 0.0);
   couette_face.assign(nodes - 1, 0.0);
   cavitated.assign(nodes, 0);

@@ -58,6 +58,8 @@ struct IsothermalOil {
   void Viscosity(double p_Pa, double* eta_Pa_s, double* dlneta_dp) const;
   /// ρ(p) [kg/m³] and dρ/dp [kg/(m³·Pa)].
   void Density(double p_Pa, double* rho_kg_m3, double* drho_dp) const;
+  /// Same constants, same results (lets the film solver keep evaluations).
+  bool operator==(const IsothermalOil&) const = default;
 };
 
 /// Immutable oil model built once from an OilSpec; all evaluations are

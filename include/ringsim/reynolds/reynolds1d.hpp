@@ -53,6 +53,12 @@ struct Reynolds1DWorkspace {
   std::vector<double> k_face;        ///< conductance ρh³/(12η) at the faces [kg/(Pa·s)]
   std::vector<double> couette_face;  ///< Couette mass flux u ρ h at the faces [kg/(m·s)]
   std::vector<double> drho_dp, dlneta_dp;  ///< pressure derivatives at the nodes
+  std::vector<double> rho_over_eta, d_rho_over_eta_dp;  ///< ρ/η and d(ρ/η)/dp at the nodes
+  /// Node properties are kept between iterations and solves: they are valid
+  /// for the oil state `properties_oil` at the pressures p_properties_Pa.
+  bool properties_valid = false;
+  lubricant::IsothermalOil properties_oil;
+  std::vector<double> p_properties_Pa;
   std::vector<double> thinning;   ///< Cross factor η/μ1 at the node shear rate [-]
   std::vector<double> residual;   ///< F(p) = A p − b at the interior nodes [kg/(m·s)]
   /// The last assembly: A and b of F(p) = A p − b, with lower/diag/upper
