@@ -67,9 +67,12 @@ double AsperityModel::AreaFraction(double h_m) const {
 }
 
 double AsperityModel::BoundaryShear_Pa(double h_m) const {
+  return BoundaryShear_Pa(h_m, AreaFraction(h_m));
+}
+
+double AsperityModel::BoundaryShear_Pa(double h_m, double area_fraction) const {
   if (!spec_.enabled) return 0.0;
-  return spec_.eyring_stress_Pa * AreaFraction(h_m) +
-         spec_.boundary_shear_coefficient * Pressure_Pa(h_m);
+  return spec_.eyring_stress_Pa * area_fraction + spec_.boundary_shear_coefficient * Pressure_Pa(h_m);
 }
 
 }  // namespace ringsim::contact

@@ -22,6 +22,9 @@ ConjunctionModel::ConjunctionModel(const Problem& problem)
   const double s_min = *std::min_element(s_node_.begin(), s_node_.end());
   for (double& s : s_node_) s -= s_min;
   for (double& s : s_face_) s = std::max(0.0, s - s_min);
+  std::vector<double> weights(s_node_.size(), grid_.dx_m);  // trapezoid rule
+  weights.front() = weights.back() = 0.5 * grid_.dx_m;
+  face_asperity_ = contact::FaceAsperityLoad(asperity_, s_node_, std::move(weights));
 }
 
 namespace {
@@ -61,22 +64,12 @@ ConjunctionLoads SolveConjunctionLoads(const ConjunctionModel& model, const Conj
   loads.reynolds = reynolds::SolveReynolds1D(g, model.oil(), model.problem().reynolds, in, ws.reynolds);
   const auto& p = ws.reynolds.p_Pa;
   const double p_cav = model.problem().reynolds.cavitation_pressure_Pa;
-  const auto& asp = model.asperity();
   loads.film_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i]; });
   loads.film_gauge_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i] - p_cav; });
-  // Asperities only where the film is thin enough to matter (the profile
-  // rises away from its minimum, so most of the face is skipped).
-  const double h_contact = asp.negligible_contact_film_m();
-  auto contact = [&](int i, auto&& f) { return ws.h_node_m[i] < h_contact ? f(ws.h_node_m[i]) : 0.0; };
-  loads.asperity_N_per_m = Integrate(n, g.dx_m, [&](int i) {
-    return contact(i, [&](double h) { return asp.Pressure_Pa(h); });
-  });
-  if (want_slope) {
-    loads.slope_N_per_m2 = reynolds::LoadSensitivity(g, in, ws.reynolds) +
-                           Integrate(n, g.dx_m, [&](int i) {
-                             return contact(i, [&](double h) { return asp.PressureDerivative_Pa_m(h); });
-                           });
-  }
+  double asperity_slope;
+  model.face_asperity_load().Evaluate(h_min_m, &loads.asperity_N_per_m, &asperity_slope);
+  if (want_slope)
+    loads.slope_N_per_m2 = reynolds::LoadSensitivity(g, in, ws.reynolds) + asperity_slope;
   return loads;
 }
 
@@ -119,10 +112,17 @@ ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
     if (i == n - 1) return (p[n - 1] - p[n - 2]) / dx;
     return (p[i + 1] - p[i - 1]) / (2.0 * dx);
   };
+  // Real contact area per node, only where the film is thin enough for it
+  // to matter (as for the asperity load; beyond, A_e/A < 1e-18).
+  auto& area = ws.area_fraction;
+  area.assign(n, 0.0);
+  const double h_contact = asp.negligible_contact_film_m();
+  for (int i = 0; i < n; ++i)
+    if (h[i] < h_contact) area[i] = asp.AreaFraction(h[i]);
   out.friction_viscous_N_per_m = Integrate(n, dx, [&](int i) {
     const double couette = rs.eta_Pa_s[i] * U / h[i] * theta[i];
     const double poiseuille = rs.cavitated[i] ? 0.0 : -0.5 * h[i] * dpdx(i);
-    return (1.0 - asp.AreaFraction(h[i])) * (couette + poiseuille);
+    return (1.0 - area[i]) * (couette + poiseuille);
   });
   // Boundary friction (Eq. 25) acts along the sliding direction of the liner
   // and reverses at the dead centres; |U| below kRestSpeed_m_s (roundoff of
@@ -130,7 +130,9 @@ ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
   constexpr double kRestSpeed_m_s = 1e-9;
   const double sign = U > kRestSpeed_m_s ? 1.0 : (U < -kRestSpeed_m_s ? -1.0 : 0.0);
   out.friction_boundary_N_per_m =
-      sign * Integrate(n, dx, [&](int i) { return asp.BoundaryShear_Pa(h[i]); });
+      sign * Integrate(n, dx, [&](int i) {
+        return h[i] < h_contact ? asp.BoundaryShear_Pa(h[i], area[i]) : 0.0;
+      });
 
   // Oil flow through the conjunction, at the face next to the minimum film.
   const int i_min = static_cast<int>(std::min_element(h.begin(), h.end()) - h.begin());

@@ -69,6 +69,8 @@ class AsperityModel {
   double AreaFraction(double h_m) const;
   /// Boundary shear stress f_b/A = τ0 A_e/A + ς W_a/A [Pa] (Eq. 25), ≥ 0.
   double BoundaryShear_Pa(double h_m) const;
+  /// The same with A_e/A = AreaFraction(h_m) already known (saves its evaluation).
+  double BoundaryShear_Pa(double h_m, double area_fraction) const;
   const ContactSpec& spec() const { return spec_; }
 
  private:

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ringsim/contact/contact.hpp"
+#include "ringsim/contact/face_asperity_load.hpp"
 #include "ringsim/cycle/problem.hpp"
 #include "ringsim/film/profile.hpp"
 #include "ringsim/lubricant/lubricant.hpp"
@@ -23,6 +24,9 @@ class ConjunctionModel {
   const reynolds::Grid1D& grid() const { return grid_; }
   const lubricant::Lubricant& oil() const { return oil_; }
   const contact::AsperityModel& asperity() const { return asperity_; }
+  /// The asperity load integrated over the face (trapezoid rule on the
+  /// nodes) as a function of h_m, and its slope.
+  const contact::FaceAsperityLoad& face_asperity_load() const { return face_asperity_; }
   const std::vector<double>& profile_node_m() const { return s_node_; }
   const std::vector<double>& profile_face_m() const { return s_face_; }
   double circumference_m() const { return circumference_; }  ///< π D [m]
@@ -35,6 +39,7 @@ class ConjunctionModel {
   contact::AsperityModel asperity_;
   std::vector<double> s_node_, s_face_;
   double circumference_;
+  contact::FaceAsperityLoad face_asperity_;
 };
 
 /// The operating condition of one solve (everything but h_m).
@@ -71,6 +76,7 @@ struct ConjunctionOutputs {
 struct ConjunctionWorkspace {
   std::vector<double> h_node_m, h_face_m;
   std::vector<double> film_fraction;  ///< θ per node used for the Couette shear [-]
+  std::vector<double> area_fraction;  ///< A_e/A per node [-]
   reynolds::Reynolds1DWorkspace reynolds;
 };
 
