@@ -60,10 +60,18 @@ ConjunctionLoads SolveConjunctionLoads(const ConjunctionModel& model, const Conj
   for (int i = 0; i < n; ++i) ws.h_node_m[i] = h_min_m + model.profile_node_m()[i];
   for (int f = 0; f + 1 < n; ++f) ws.h_face_m[f] = h_min_m + model.profile_face_m()[f];
   const auto in = MakeInput(c, ws);
+  const double p_cav = model.problem().reynolds.cavitation_pressure_Pa;
+  // Warm start moved along dp/dh_m of the last solve (when it computed the
+  // slope): the radial balance changes h_m by small steps, and so does the
+  // extrapolated guess of the next crank step. Not across big jumps (a
+  // bisection), where a linear prediction says little.
+  const double dh = h_min_m - ws.last_h_min_m;
+  if (ws.last_h_min_m > 0.0 && std::abs(dh) <= 0.25 * ws.last_h_min_m)
+    reynolds::PredictUniformShift(dh, p_cav, ws.reynolds);
+  ws.last_h_min_m = h_min_m;
   ConjunctionLoads loads;
   loads.reynolds = reynolds::SolveReynolds1D(g, model.oil(), model.problem().reynolds, in, ws.reynolds);
   const auto& p = ws.reynolds.p_Pa;
-  const double p_cav = model.problem().reynolds.cavitation_pressure_Pa;
   loads.film_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i]; });
   loads.film_gauge_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i] - p_cav; });
   double asperity_slope;

@@ -221,9 +221,10 @@ void Reynolds1DWorkspace::Resize(int nodes) {
   if (static_cast<int>(p_Pa.size()) == nodes) return;
   for (auto* v : {&p_Pa, &rho_kg_m3, &eta_Pa_s, &drho_dp, &dlneta_dp, &thinning, &residual, &a_diag, &lower,
                   &diag, &upper, &rhs, &t_diag, &t_rhs, &t_upper, &p_prev, &t_lower, &t_bound, &scratch,
-                  &rho_over_eta, &d_rho_over_eta_dp, &p_properties_Pa})
+                  &rho_over_eta, &d_rho_over_eta_dp, &p_properties_Pa, &dp_dh})
     v->assign(nodes, 0.0);
   properties_valid = false;
+  dp_dh_valid = false;
   k_face.assign(nodes - 1, 0.0);
   couette_face.assign(nodes - 1, 0.0);
   cavitated.assign(nodes, 0);
@@ -247,6 +248,7 @@ Reynolds1DSummary SolveReynolds1D(const Grid1D& grid, const lubricant::Lubricant
                                   ? SolveSor(grid, oil, options, input, ws)
                                   : SolveActiveSet(grid, oil, options, input, ws);
   ws.warm = s.converged;
+  ws.dp_dh_valid = false;  // p is new
   return s;
 }
 
@@ -259,8 +261,14 @@ double LoadSensitivity(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWor
   // Couette u ρ h → u ρ; squeeze dx ρ h/dt → dx ρ/dt.
   const int n = g.nodes();
   const double dx = g.dx_m;
+  const double inv_dx = 1.0 / dx;
   const bool squeeze = in.dt_s > 0.0;
-  auto dk = [&](int f) { return 3.0 * ws.k_face[f] / in.h_face_m[f]; };
+  const double squeeze_factor = squeeze ? dx / in.dt_s : 0.0;
+  // dk/dh = 3k/h = ½((ρ/η)_f + (ρ/η)_{f+1}) h²/4, without a division.
+  auto dk = [&](int f) {
+    const double h = in.h_face_m[f];
+    return 0.125 * (ws.rho_over_eta[f] + ws.rho_over_eta[f + 1]) * h * h;
+  };
   auto rho_face = [&](int f) { return 0.5 * (ws.rho_kg_m3[f] + ws.rho_kg_m3[f + 1]); };
   const auto& p = ws.p_Pa;
   for (int i = 1; i + 1 < n; ++i) {
@@ -272,8 +280,8 @@ double LoadSensitivity(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWor
       continue;
     }
     double db = -in.entrainment_m_s * (rho_face(i) - rho_face(i - 1));
-    if (squeeze) db -= dx * ws.rho_kg_m3[i] / in.dt_s;
-    const double dA_p = (dk(i - 1) * (p[i] - p[i - 1]) + dk(i) * (p[i] - p[i + 1])) / dx;
+    if (squeeze) db -= squeeze_factor * ws.rho_kg_m3[i];
+    const double dA_p = (dk(i - 1) * (p[i] - p[i - 1]) + dk(i) * (p[i] - p[i + 1])) * inv_dx;
     ws.t_diag[i] = ws.diag[i];
     ws.t_rhs[i] = db - dA_p;
     ws.t_upper[i] = ws.upper[i];
@@ -286,7 +294,17 @@ double LoadSensitivity(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWor
   detail::SolveTridiagonal(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, 1, n - 2, dp);
   double dW = 0.0;
   for (int i = 1; i + 1 < n; ++i) dW += dp[i] * dx;  // edges have dp = 0 (trapezoid)
+  ws.dp_dh = dp;
+  ws.dp_dh_valid = true;
   return dW;
+}
+
+void PredictUniformShift(double dh_m, double p_cav, Reynolds1DWorkspace& ws) {
+  if (!ws.warm || !ws.dp_dh_valid) return;
+  const int n = static_cast<int>(ws.p_Pa.size());
+  for (int i = 1; i + 1 < n; ++i)
+    if (!ws.cavitated[i]) ws.p_Pa[i] = std::max(p_cav, ws.p_Pa[i] + dh_m * ws.dp_dh[i]);
+  ws.dp_dh_valid = false;
 }
 
 }  // namespace ringsim::reynolds

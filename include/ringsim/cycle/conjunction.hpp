@@ -77,6 +77,7 @@ struct ConjunctionWorkspace {
   std::vector<double> h_node_m, h_face_m;
   std::vector<double> film_fraction;  ///< θ per node used for the Couette shear [-]
   std::vector<double> area_fraction;  ///< A_e/A per node [-]
+  double last_h_min_m = 0.0;          ///< h_m of the last solve (0: none)
   reynolds::Reynolds1DWorkspace reynolds;
 };
 

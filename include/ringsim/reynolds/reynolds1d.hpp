@@ -68,6 +68,9 @@ struct Reynolds1DWorkspace {
   std::vector<double> t_lower, t_diag, t_rhs, t_upper;  ///< Thomas-solve scratch
   std::vector<double> t_bound;    ///< lower bound p_cav − p of a direct complementarity step
   std::vector<double> p_prev, scratch;
+  /// dp/dh_m of the last LoadSensitivity, valid while p is that solve's.
+  std::vector<double> dp_dh;
+  bool dp_dh_valid = false;
 };
 
 /// Solves for p. Throws ringsim::SolverError only on invalid input sizes;
@@ -94,5 +97,11 @@ CavitationBoundaries FindCavitationBoundaries(const Grid1D& grid, const Reynolds
 /// shift of the film, for the converged active set, through the last
 /// Jacobian ∂F/∂p (which includes ρ(p), η(p)): one extra tridiagonal solve. Used by the radial-balance Newton iteration.
 double LoadSensitivity(const Grid1D& grid, const Reynolds1DInput& input, Reynolds1DWorkspace& ws);
+
+/// First-order predictor of the warm start for a film shifted uniformly by
+/// dh_m: p += dh_m · dp/dh_m (from the last LoadSensitivity), kept ≥ p_cav.
+/// The next solve then starts with a residual of order dh², not dh. Does
+/// nothing unless the workspace is warm and holds that sensitivity.
+void PredictUniformShift(double dh_m, double p_cav_Pa, Reynolds1DWorkspace& ws);
 
 }  // namespace ringsim::reynolds
