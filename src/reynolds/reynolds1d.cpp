@@ -5,84 +5,17 @@
 #include <cmath>
 
 #include "ringsim/common/input_error.hpp"
+#include "assembly.hpp"
+#include "projected_tridiagonal.hpp"
 #include "tridiagonal.hpp"
 
 namespace ringsim::reynolds {
 namespace {
 
-bool PressureDependent(const lubricant::Lubricant& oil) {
-  const auto& s = oil.spec();
-  return s.viscosity_model != lubricant::ViscosityModel::kIsoviscous ||
-         s.density_model != lubricant::DensityModel::kConstant;
-}
-
-/// Cross shear-thinning factor η/μ1 per node at the Couette shear rate |U|/h
-/// (SPEC §4; linear in μ1, so it does not change with pressure).
-void UpdateThinning(const lubricant::Lubricant& oil, const Reynolds1DInput& in,
-                    Reynolds1DWorkspace& ws) {
-  const int n = static_cast<int>(ws.p_Pa.size());
-  const double rate = std::abs(in.sliding_m_s);
-  for (int i = 0; i < n; ++i)
-    ws.thinning[i] = oil.spec().shear_thinning ? oil.ShearThinned_Pa_s(1.0, rate / in.h_node_m[i]) : 1.0;
-}
-
-/// Node properties η, ρ and their pressure derivatives at the current
-/// pressure (isothermal conjunction, SPEC §4).
-void UpdateProperties(const lubricant::IsothermalOil& oil, Reynolds1DWorkspace& ws) {
-  const int n = static_cast<int>(ws.p_Pa.size());
-  for (int i = 0; i < n; ++i) {
-    double mu1;
-    oil.Viscosity(ws.p_Pa[i], &mu1, &ws.dlneta_dp[i]);
-    ws.eta_Pa_s[i] = mu1 * ws.thinning[i];
-    oil.Density(ws.p_Pa[i], &ws.rho_kg_m3[i], &ws.drho_dp[i]);
-  }
-}
-
-/// Finite-volume rows of F(p) = A p − b for the interior nodes: the negated
-/// mass balance of each control volume, (flux out − flux in) + dx ∂t(ρh).
-/// With `jacobian`, lower/diag/upper receive ∂F/∂p including the pressure
-/// dependence of ρ and η (Newton); otherwise A (Picard, as SOR uses it).
-void Assemble(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWorkspace& ws, bool jacobian) {
-  const int n = g.nodes();
-  const double dx = g.dx_m;
-  const double u = in.entrainment_m_s;
-  for (int f = 0; f + 1 < n; ++f) {
-    const double h = in.h_face_m[f];
-    const double rho_over_eta =
-        0.5 * (ws.rho_kg_m3[f] / ws.eta_Pa_s[f] + ws.rho_kg_m3[f + 1] / ws.eta_Pa_s[f + 1]);
-    ws.k_face[f] = rho_over_eta * h * h * h / 12.0;
-    ws.couette_face[f] = u * 0.5 * (ws.rho_kg_m3[f] + ws.rho_kg_m3[f + 1]) * h;
-  }
-  const bool squeeze = in.dt_s > 0.0;
-  const auto& p = ws.p_Pa;
-  for (int i = 1; i + 1 < n; ++i) {
-    const double km = ws.k_face[i - 1], kp = ws.k_face[i];
-    ws.lower[i] = -km / dx;
-    ws.upper[i] = -kp / dx;
-    ws.diag[i] = ws.a_diag[i] = (km + kp) / dx;
-    double b = -(ws.couette_face[i] - ws.couette_face[i - 1]);
-    if (squeeze) b -= dx * (ws.rho_kg_m3[i] * in.h_node_m[i] - in.rho_h_old_kg_m2[i]) / in.dt_s;
-    ws.rhs[i] = b;
-    ws.residual[i] = ws.diag[i] * p[i] + ws.lower[i] * p[i - 1] + ws.upper[i] * p[i + 1] - b;
-  }
-  if (!jacobian) return;
-  // d(ρ/η)/dp_j = (ρ/η)_j (ρ'_j/ρ_j − d ln η_j/dp): the face conductances
-  // depend on both neighbours, the Couette fluxes through ρ, the squeeze
-  // term through ρ_i — all within the tridiagonal pattern.
-  auto dm = [&](int j) {
-    return ws.rho_kg_m3[j] / ws.eta_Pa_s[j] * (ws.drho_dp[j] / ws.rho_kg_m3[j] - ws.dlneta_dp[j]);
-  };
-  for (int i = 1; i + 1 < n; ++i) {
-    const double hm = in.h_face_m[i - 1], hp = in.h_face_m[i];
-    const double cm = hm * hm * hm / 24.0, cp = hp * hp * hp / 24.0;  // ½ h³/12
-    const double gm = (p[i] - p[i - 1]) / dx, gp = (p[i] - p[i + 1]) / dx;
-    const double dmi = dm(i);
-    ws.lower[i] += dm(i - 1) * cm * gm - 0.5 * u * ws.drho_dp[i - 1] * hm;
-    ws.upper[i] += dm(i + 1) * cp * gp + 0.5 * u * ws.drho_dp[i + 1] * hp;
-    ws.diag[i] += dmi * (cm * gm + cp * gp) + 0.5 * u * ws.drho_dp[i] * (hp - hm);
-    if (squeeze) ws.diag[i] += dx * ws.drho_dp[i] * in.h_node_m[i] / in.dt_s;
-  }
-}
+using detail::Assemble;
+using detail::PressureDependent;
+using detail::UpdateProperties;
+using detail::UpdateThinning;
 
 /// Seed Eq. 20 on pressures relative to p_cav (the seed works in gauge). The
 /// denominator is floored at 1 Pa per node so that a film at the cavitation
@@ -106,6 +39,29 @@ void InitialGuess(const Reynolds1DInput& in, double p_cav, Reynolds1DWorkspace& 
   }
 }
 
+/// The split node of a direct complementarity step (projected_tridiagonal.hpp):
+/// when the cavitated set of the current iterate is one block, its most
+/// strongly cavitated node (largest F_i/A_ii − (p_i − p_cav)), which is
+/// the most likely to stay cavitated; −1 when the set is empty or not one
+/// block (then the active-set step is used).
+int SplitNode(const Reynolds1DWorkspace& ws, int n, double p_cav) {
+  int first = -1, last = -1;
+  for (int i = 1; i + 1 < n; ++i) {
+    if (!ws.cavitated[i]) continue;
+    if (first < 0) first = i;
+    else if (last != i - 1) return -1;  // a second block
+    last = i;
+  }
+  if (first < 0) return -1;
+  int best = first;
+  double depth = -INFINITY;
+  for (int i = first; i <= last; ++i) {
+    const double d = ws.residual[i] / ws.a_diag[i] - (ws.p_Pa[i] - p_cav);
+    if (d > depth) depth = d, best = i;
+  }
+  return best;
+}
+
 /// Semismooth Newton / primal–dual active-set method (Hintermüller, Ito &
 /// Kunisch 2002) on the natural residual min(p − p_cav, F(p)/A_ii): node i
 /// is cavitated when F_i > A_ii (p_i − p_cav). For a fixed set and constant
@@ -120,12 +76,19 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
   const bool nonlinear = PressureDependent(oil);
   const lubricant::IsothermalOil iso = oil.AtTemperature(in.temperature_K);
   UpdateThinning(oil, in, ws);
+  detail::BeginProperties(oil, iso, ws);
   Reynolds1DSummary s;
   bool have_previous = false;  // p_prev holds the previous iterate
   // From a cold start the cavitated set's edge can move one node per side
   // per iteration, so the limit grows with the grid; warm starts need 1–3.
   const int limit = std::max(opt.max_iterations, n);
+  // The direct step assumes an M-matrix; the Newton Jacobian of a strongly
+  // pressure-dependent rheology may not be one, so after a few iterations
+  // without convergence the plain active-set steps take over (they converge
+  // from anywhere, if slowly).
+  constexpr int kProjectedIterations = 8;
   for (int it = 0; it < limit; ++it) {
+    const bool projected_steps = it < kProjectedIterations;
     if (it == 0 || nonlinear) {
       UpdateProperties(iso, ws);
       Assemble(g, in, ws, /*jacobian=*/nonlinear);
@@ -166,10 +129,30 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
       s.converged = true;
       return s;
     }
-    // Newton step δ: cavitated rows pin p + δ = p_cav, free rows J δ = −F;
-    // the edges are Dirichlet (δ = 0).
+    // Newton step δ. Dirichlet edges: δ = 0.
     ws.p_prev = ws.p_Pa;
     have_previous = true;
+    const int split = projected_steps ? SplitNode(ws, n, p_cav) : -1;
+    if (split > 0) {
+      // One cavitated block: solve the linearised complementarity problem
+      // p + δ ≥ p_cav, F + J δ ≥ 0 directly, which places both edges of the
+      // block at once (projected_tridiagonal.hpp).
+      for (int i = 1; i + 1 < n; ++i) {
+        ws.t_lower[i] = ws.lower[i];
+        ws.t_upper[i] = ws.upper[i];
+        ws.t_diag[i] = ws.diag[i];
+        ws.t_rhs[i] = -ws.residual[i];
+        ws.t_bound[i] = p_cav - ws.p_Pa[i];
+      }
+      ws.t_lower[1] = 0.0;
+      ws.t_upper[n - 2] = 0.0;
+      detail::SolveSplitProjected(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.t_bound, 1, n - 2,
+                                  split, ws.scratch);
+      for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.scratch[i];
+      s.iterations = it + 1;
+      continue;
+    }
+    // Active-set step: cavitated rows pin p + δ = p_cav, free rows J δ = −F.
     for (int i = 1; i + 1 < n; ++i) {
       if (ws.cavitated[i]) {
         ws.t_lower[i] = ws.t_upper[i] = 0.0;
@@ -204,6 +187,7 @@ Reynolds1DSummary SolveSor(const Grid1D& g, const lubricant::Lubricant& oil,
   const bool nonlinear = PressureDependent(oil);
   const lubricant::IsothermalOil iso = oil.AtTemperature(in.temperature_K);
   UpdateThinning(oil, in, ws);
+  detail::BeginProperties(oil, iso, ws);
   Reynolds1DSummary s;
   for (int sweep = 0; sweep < opt.sor_max_sweeps; ++sweep) {
     if (sweep == 0 || nonlinear) {
@@ -236,8 +220,11 @@ Reynolds1DSummary SolveSor(const Grid1D& g, const lubricant::Lubricant& oil,
 void Reynolds1DWorkspace::Resize(int nodes) {
   if (static_cast<int>(p_Pa.size()) == nodes) return;
   for (auto* v : {&p_Pa, &rho_kg_m3, &eta_Pa_s, &drho_dp, &dlneta_dp, &thinning, &residual, &a_diag, &lower,
-                  &diag, &upper, &rhs, &t_diag, &t_rhs, &t_upper, &p_prev, &t_lower, &scratch})
+                  &diag, &upper, &rhs, &t_diag, &t_rhs, &t_upper, &p_prev, &t_lower, &t_bound, &scratch,
+                  &rho_over_eta, &d_rho_over_eta_dp, &p_properties_Pa, &dp_dh})
     v->assign(nodes, 0.0);
+  properties_valid = false;
+  dp_dh_valid = false;
   k_face.assign(nodes - 1, 0.0);
   couette_face.assign(nodes - 1, 0.0);
   cavitated.assign(nodes, 0);
@@ -261,6 +248,7 @@ Reynolds1DSummary SolveReynolds1D(const Grid1D& grid, const lubricant::Lubricant
                                   ? SolveSor(grid, oil, options, input, ws)
                                   : SolveActiveSet(grid, oil, options, input, ws);
   ws.warm = s.converged;
+  ws.dp_dh_valid = false;  // p is new
   return s;
 }
 
@@ -273,8 +261,14 @@ double LoadSensitivity(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWor
   // Couette u ρ h → u ρ; squeeze dx ρ h/dt → dx ρ/dt.
   const int n = g.nodes();
   const double dx = g.dx_m;
+  const double inv_dx = 1.0 / dx;
   const bool squeeze = in.dt_s > 0.0;
-  auto dk = [&](int f) { return 3.0 * ws.k_face[f] / in.h_face_m[f]; };
+  const double squeeze_factor = squeeze ? dx / in.dt_s : 0.0;
+  // dk/dh = 3k/h = ½((ρ/η)_f + (ρ/η)_{f+1}) h²/4, without a division.
+  auto dk = [&](int f) {
+    const double h = in.h_face_m[f];
+    return 0.125 * (ws.rho_over_eta[f] + ws.rho_over_eta[f + 1]) * h * h;
+  };
   auto rho_face = [&](int f) { return 0.5 * (ws.rho_kg_m3[f] + ws.rho_kg_m3[f + 1]); };
   const auto& p = ws.p_Pa;
   for (int i = 1; i + 1 < n; ++i) {
@@ -286,8 +280,8 @@ double LoadSensitivity(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWor
       continue;
     }
     double db = -in.entrainment_m_s * (rho_face(i) - rho_face(i - 1));
-    if (squeeze) db -= dx * ws.rho_kg_m3[i] / in.dt_s;
-    const double dA_p = (dk(i - 1) * (p[i] - p[i - 1]) + dk(i) * (p[i] - p[i + 1])) / dx;
+    if (squeeze) db -= squeeze_factor * ws.rho_kg_m3[i];
+    const double dA_p = (dk(i - 1) * (p[i] - p[i - 1]) + dk(i) * (p[i] - p[i + 1])) * inv_dx;
     ws.t_diag[i] = ws.diag[i];
     ws.t_rhs[i] = db - dA_p;
     ws.t_upper[i] = ws.upper[i];
@@ -300,7 +294,17 @@ double LoadSensitivity(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWor
   detail::SolveTridiagonal(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, 1, n - 2, dp);
   double dW = 0.0;
   for (int i = 1; i + 1 < n; ++i) dW += dp[i] * dx;  // edges have dp = 0 (trapezoid)
+  ws.dp_dh = dp;
+  ws.dp_dh_valid = true;
   return dW;
+}
+
+void PredictUniformShift(double dh_m, double p_cav, Reynolds1DWorkspace& ws) {
+  if (!ws.warm || !ws.dp_dh_valid) return;
+  const int n = static_cast<int>(ws.p_Pa.size());
+  for (int i = 1; i + 1 < n; ++i)
+    if (!ws.cavitated[i]) ws.p_Pa[i] = std::max(p_cav, ws.p_Pa[i] + dh_m * ws.dp_dh[i]);
+  ws.dp_dh_valid = false;
 }
 
 }  // namespace ringsim::reynolds

@@ -53,6 +53,12 @@ struct Reynolds1DWorkspace {
   std::vector<double> k_face;        ///< conductance ρh³/(12η) at the faces [kg/(Pa·s)]
   std::vector<double> couette_face;  ///< Couette mass flux u ρ h at the faces [kg/(m·s)]
   std::vector<double> drho_dp, dlneta_dp;  ///< pressure derivatives at the nodes
+  std::vector<double> rho_over_eta, d_rho_over_eta_dp;  ///< ρ/η and d(ρ/η)/dp at the nodes
+  /// Node properties are kept between iterations and solves: they are valid
+  /// for the oil state `properties_oil` at the pressures p_properties_Pa.
+  bool properties_valid = false;
+  lubricant::IsothermalOil properties_oil;
+  std::vector<double> p_properties_Pa;
   std::vector<double> thinning;   ///< Cross factor η/μ1 at the node shear rate [-]
   std::vector<double> residual;   ///< F(p) = A p − b at the interior nodes [kg/(m·s)]
   /// The last assembly: A and b of F(p) = A p − b, with lower/diag/upper
@@ -60,7 +66,11 @@ struct Reynolds1DWorkspace {
   std::vector<double> lower, diag, upper, rhs;
   std::vector<double> a_diag;     ///< diagonal of A (scales the natural residual)
   std::vector<double> t_lower, t_diag, t_rhs, t_upper;  ///< Thomas-solve scratch
+  std::vector<double> t_bound;    ///< lower bound p_cav − p of a direct complementarity step
   std::vector<double> p_prev, scratch;
+  /// dp/dh_m of the last LoadSensitivity, valid while p is that solve's.
+  std::vector<double> dp_dh;
+  bool dp_dh_valid = false;
 };
 
 /// Solves for p. Throws ringsim::SolverError only on invalid input sizes;
@@ -87,5 +97,11 @@ CavitationBoundaries FindCavitationBoundaries(const Grid1D& grid, const Reynolds
 /// shift of the film, for the converged active set, through the last
 /// Jacobian ∂F/∂p (which includes ρ(p), η(p)): one extra tridiagonal solve. Used by the radial-balance Newton iteration.
 double LoadSensitivity(const Grid1D& grid, const Reynolds1DInput& input, Reynolds1DWorkspace& ws);
+
+/// First-order predictor of the warm start for a film shifted uniformly by
+/// dh_m: p += dh_m · dp/dh_m (from the last LoadSensitivity), kept ≥ p_cav.
+/// The next solve then starts with a residual of order dh², not dh. Does
+/// nothing unless the workspace is warm and holds that sensitivity.
+void PredictUniformShift(double dh_m, double p_cav_Pa, Reynolds1DWorkspace& ws);
 
 }  // namespace ringsim::reynolds

@@ -1,0 +1,72 @@
+#pragma once
+// Direct solve of a tridiagonal linear complementarity problem whose active
+// set is one block; private to the reynolds module. lower[i] multiplies
+// x[i−1], upper[i] multiplies x[i+1] (as tridiagonal.hpp).
+//
+//   x ≥ lo,  J x − r ≥ 0,  (x − lo)·(J x − r) = 0   on rows [first, last],
+//
+// J an M-matrix. When the solution is free–active–free and `split` lies in
+// the active block, each side is a one-sided obstacle problem (free toward
+// the outer end, active toward `split`), which Brennan & Schwartz's
+// projected Gaussian elimination solves exactly: eliminate from the free
+// end, back-substitute from the active end, projecting every value onto
+// x ≥ lo (Brennan & Schwartz 1977; proof for M-matrices: Jaillet, Lamberton
+// & Lapeyre 1990). The back-substituted candidate at an active node is the
+// value with all nodes toward the free end unconstrained, which the
+// M-matrix property keeps ≤ the obstacle, so the projection finds the
+// block's edge in one pass — where an active-set iteration moves it about
+// one node per iteration. For any other structure the result is only a
+// good guess; the caller's complementarity test decides.
+#include <algorithm>
+#include <vector>
+
+namespace ringsim::reynolds::detail {
+
+/// x[first−1] and x[last+1] are known and already folded into rhs (and the
+/// couplings lower[first], upper[last] zeroed) by the caller. diag and rhs
+/// are overwritten; the solution is written into x[first..last]. The two
+/// sides are independent recurrences and run interleaved (as the twisted
+/// Thomas solve in tridiagonal.hpp), pivots stored as reciprocals.
+inline void SolveSplitProjected(const std::vector<double>& lower, std::vector<double>& diag,
+                                const std::vector<double>& upper, std::vector<double>& rhs,
+                                const std::vector<double>& lo, int first, int last, int split,
+                                std::vector<double>& x) {
+  x[split] = lo[split];
+  const int n_left = split - first, n_right = last - split;
+  const int n = std::max(n_left, n_right);
+  // Elimination: side [first, split−1] from `first` (its free end) down,
+  // side [split+1, last] from `last` up.
+  for (int k = 0; k < n; ++k) {
+    if (k < n_left) {
+      const int i = first + k;
+      if (k > 0) {
+        const double m = lower[i] * diag[i - 1];
+        diag[i] -= m * upper[i - 1];
+        rhs[i] -= m * rhs[i - 1];
+      }
+      diag[i] = 1.0 / diag[i];
+    }
+    if (k < n_right) {
+      const int j = last - k;
+      if (k > 0) {
+        const double m = upper[j] * diag[j + 1];
+        diag[j] -= m * lower[j + 1];
+        rhs[j] -= m * rhs[j + 1];
+      }
+      diag[j] = 1.0 / diag[j];
+    }
+  }
+  // Projected substitution outward from `split` (the active end of both).
+  for (int k = 1; k <= n; ++k) {
+    if (k <= n_left) {
+      const int i = split - k;
+      x[i] = std::max(lo[i], (rhs[i] - upper[i] * x[i + 1]) * diag[i]);
+    }
+    if (k <= n_right) {
+      const int j = split + k;
+      x[j] = std::max(lo[j], (rhs[j] - lower[j] * x[j - 1]) * diag[j]);
+    }
+  }
+}
+
+}  // namespace ringsim::reynolds::detail
