@@ -15,6 +15,16 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
+# NLopt (design optimisation): Debian ships a C config (NLopt::nlopt) and a
+# C++ one (NLopt::nlopt_cxx, folder cmake/nlopt_cxx) with the same file name;
+# link exactly one, the C++ one when present (DESIGN.md).
+find_package(NLopt 2.7 QUIET CONFIG NAMES nlopt_cxx CONFIGS NLoptConfig.cmake)
+if(TARGET NLopt::nlopt_cxx)
+  set(RINGSIM_NLOPT_TARGET NLopt::nlopt_cxx)
+else()
+  find_package(NLopt 2.7 REQUIRED CONFIG)
+  set(RINGSIM_NLOPT_TARGET NLopt::nlopt)
+endif()
 
 # Compile options shared by every target of the project (no global flags).
 add_library(ringsim_warnings INTERFACE)
@@ -40,7 +50,7 @@ add_library(ringsim_core ${RINGSIM_CORE_SOURCES})
 target_include_directories(ringsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(ringsim_core
   PUBLIC Eigen3::Eigen ringsim_warnings
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Ceres::ceres)
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Ceres::ceres ${RINGSIM_NLOPT_TARGET})
 
 # The command-line program: a thin user of the library.
 file(GLOB RINGSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
