@@ -25,4 +25,12 @@ int RunConjunction(const ConjunctionArgs& args);
 
 int RunCheck(const std::string& problem, bool quiet);
 
+struct OptimiseArgs {
+  std::string problem;
+  std::string out_dir;  ///< "" → out/<problem name>_optimisation
+  bool json = false;
+  bool quiet = false;
+};
+int RunOptimise(const OptimiseArgs& args);
+
 }  // namespace ringsim::cli

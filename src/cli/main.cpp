@@ -28,9 +28,17 @@ int main(int argc, char** argv) {
   check->add_option("problem", check_problem, "Problem file (TOML)")->required();
   check->add_flag("-q,--quiet", check_quiet, "Print nothing when the file is valid");
 
+  ringsim::cli::OptimiseArgs opt;
+  auto* optimise = app.add_subcommand("optimise", "Optimise the design of the [optimisation] section; write optimum.toml, history.csv, optimisation.json");
+  optimise->add_option("problem", opt.problem, "Problem file (TOML) with an [optimisation] section")->required();
+  optimise->add_option("-o,--output", opt.out_dir, "Output folder (default out/<problem name>_optimisation)");
+  optimise->add_flag("--json", opt.json, "Print optimisation.json on stdout");
+  optimise->add_flag("-q,--quiet", opt.quiet, "No progress on stderr");
+
   CLI11_PARSE(app, argc, argv);
   if (simulate->parsed()) return ringsim::cli::RunSimulate(sim);
   if (conjunction->parsed()) return ringsim::cli::RunConjunction(conj);
+  if (optimise->parsed()) return ringsim::cli::RunOptimise(opt);
   if (check->parsed()) return ringsim::cli::RunCheck(check_problem, check_quiet);
   return 1;
 }

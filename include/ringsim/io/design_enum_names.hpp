@@ -1,0 +1,32 @@
+#pragma once
+// File names of the [optimisation] enums, in the one table of
+// io/enum_names.hpp (kept in its own header so the design study adds to the
+// table without editing it).
+#include "ringsim/inverse/design_study.hpp"
+#include "ringsim/io/enum_names.hpp"
+
+namespace ringsim::io {
+
+template <>
+struct EnumNames<inverse::DesignObjective> {
+  using E = inverse::DesignObjective;
+  static constexpr std::array<EnumEntry<E>, 2> entries{
+      {{E::kMeanPower, "mean_power_W"}, {E::kFmep, "fmep_Pa"}}};
+};
+template <>
+struct EnumNames<inverse::DesignQuantity> {
+  using E = inverse::DesignQuantity;
+  static constexpr std::array<EnumEntry<E>, 5> entries{{{E::kFilmMin, "h_min_um"},
+                                                        {E::kAsperityLoadMax, "asperity_load_max_N"},
+                                                        {E::kOilFlowMax, "oil_flow_max_g_s"},
+                                                        {E::kOilFlowMean, "oil_flow_mean_g_s"},
+                                                        {E::kTension, "tangential_tension_N"}}};
+};
+template <>
+struct EnumNames<inverse::FilmAggregate> {
+  using E = inverse::FilmAggregate;
+  static constexpr std::array<EnumEntry<E>, 3> entries{
+      {{E::kAuto, "auto"}, {E::kMin, "min"}, {E::kKs, "ks"}}};
+};
+
+}  // namespace ringsim::io

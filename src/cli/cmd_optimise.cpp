@@ -1,0 +1,89 @@
+// `ringsim optimise PROBLEM`: the [optimisation] study of a problem file.
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "commands.hpp"
+#include "guarded.hpp"
+#include "ringsim/inverse/design_run.hpp"
+#include "ringsim/io/optimisation_section.hpp"
+#include "ringsim/io/optimisation_writer.hpp"
+#include "ringsim/io/problem_document.hpp"
+
+namespace ringsim::cli {
+
+namespace {
+
+void PrintComparison(const inverse::DesignProblem& problem, const inverse::DesignResult& r) {
+  const auto& study = problem.study();
+  std::printf("%-34s %14s %14s\n", "", "baseline", "optimum");
+  for (std::size_t i = 0; i < problem.parameters().size(); ++i)
+    std::printf("%-34s %14.6g %14.6g\n", problem.parameters()[i].path.c_str(), r.baseline.design[i],
+                r.optimum.design[i]);
+  std::printf("%-34s %14.6g %14.6g\n",
+              (std::string("objective ") + inverse::ToString(study.options.objective)).c_str(),
+              r.baseline.objective, r.optimum.objective);
+  for (std::size_t k = 0; k < study.points.size(); ++k) {
+    const auto& b = r.baseline.points[k];
+    const auto& o = r.optimum.points[k];
+    const std::string at = " @" + study.points[k].name;
+    std::printf("%-34s %14.4f %14.4f\n", ("mean_power_W" + at).c_str(), b.mean_power_W, o.mean_power_W);
+    std::printf("%-34s %14.4f %14.4f\n", ("h_min_um" + at).c_str(), b.h_min_um, o.h_min_um);
+  }
+  for (std::size_t i = 0; i < problem.constraints().size(); ++i) {
+    const auto& c = problem.constraints()[i];
+    const double v = r.optimum.constraint_values[i];
+    const bool ok = c.bound == inverse::BoundKind::kMin ? v >= c.limit : v <= c.limit;
+    std::printf("%-34s %14.6g %14.6g  %s\n", c.name.c_str(), r.baseline.constraint_values[i], v,
+                ok ? "satisfied" : "VIOLATED");
+  }
+  const auto& s = r.summary;
+  const double change = r.baseline.objective != 0.0
+                            ? 100.0 * (r.optimum.objective - r.baseline.objective) / r.baseline.objective
+                            : 0.0;
+  std::printf("objective %+.2f %%; %s: %s\n", change, inverse::ToString(s.termination), s.message.c_str());
+  std::printf("%d evaluations (%d failed) in %.2f s, %.1f %% in the forward model\n", s.evaluations,
+              s.failed_evaluations, s.wall_time_s,
+              s.wall_time_s > 0 ? 100.0 * s.model_time_s / s.wall_time_s : 0.0);
+}
+
+}  // namespace
+
+int RunOptimise(const OptimiseArgs& args) {
+  return Guarded([&] {
+    const io::ProblemDocument document = io::ProblemDocument::Load(args.problem);
+    const inverse::DesignProblem problem(document, io::ReadOptimisationSection(document));
+    inverse::DesignProgress progress;
+    if (!args.quiet) {
+      progress = [](const inverse::DesignHistoryRow& row) {
+        const auto& r = row.record;
+        if (row.evaluation.failed)
+          std::fprintf(stderr, "eval %4d  start %d %-6s  FAILED: %s\n", r.index, r.start, r.stage.c_str(),
+                       row.evaluation.failure.c_str());
+        else
+          std::fprintf(stderr, "eval %4d  start %d %-6s%s objective %12.6g  worst constraint %+10.3e%s\n",
+                       r.index, r.start, r.stage.c_str(), r.gradient ? " fd" : "   ",
+                       row.evaluation.objective, r.worst_constraint, r.feasible ? "" : "  infeasible");
+      };
+    }
+    const inverse::DesignResult result = inverse::RunDesignStudy(problem, progress);
+    const std::string dir =
+        args.out_dir.empty() ? "out/" + problem.document().Build().name + "_optimisation" : args.out_dir;
+    io::WriteOptimisationOutputs(dir, problem, result);
+    if (args.json) {
+      std::fputs(io::OptimisationJson(problem, result).c_str(), stdout);
+    } else {
+      std::printf("%s -> %s/optimum.toml, %s/history.csv, %s/optimisation.json\n", args.problem.c_str(),
+                  dir.c_str(), dir.c_str(), dir.c_str());
+      PrintComparison(problem, result);
+    }
+    if (!result.optimum.feasible) {
+      std::fprintf(stderr, "no feasible design found: the best point violates a constraint\n");
+      return 3;
+    }
+    return 0;
+  });
+}
+
+}  // namespace ringsim::cli

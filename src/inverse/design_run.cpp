@@ -1,0 +1,50 @@
+// A design study end to end (see header).
+#include "ringsim/inverse/design_run.hpp"
+
+#include <cmath>
+
+#include "ringsim/common/input_error.hpp"
+
+namespace ringsim::inverse {
+
+DesignResult RunDesignStudy(const DesignProblem& problem, const DesignProgress& progress) {
+  const ParameterSet& params = problem.parameters();
+  const OptimiserOptions& options = problem.study().options.optimiser;
+  DesignResult out;
+  out.algorithm = options.algorithm;
+  if (options.algorithm.rfind("G", 0) == 0 || options.algorithm.find("AUGLAG") != std::string::npos)
+    out.algorithm += " + " + options.local_algorithm;
+
+  out.baseline = problem.Evaluate(params.initial_values(), true);
+  if (out.baseline.failed)
+    throw SolverError("the baseline design cannot be simulated: " + out.baseline.failure);
+  // NLopt sees f / f_baseline: order 1, so ftol and COBYLA's merit function
+  // weigh objective and normalised constraints alike.
+  out.objective_scale = std::abs(out.baseline.objective) > 0.0 ? std::abs(out.baseline.objective) : 1.0;
+
+  BoxProblem box;
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    box.lower.push_back(params.InternalLower(i));
+    box.upper.push_back(params.InternalUpper(i));
+  }
+  box.start = params.ToInternal(params.initial_values());
+  box.constraints = problem.constraints().size();
+  DesignEvaluation last;
+  box.model = [&](const std::vector<double>& x) {
+    last = problem.Evaluate(params.FromInternal(x));
+    ModelValues v;
+    v.failed = last.failed;
+    v.failure = last.failure;
+    v.objective = last.objective / out.objective_scale;
+    v.constraints = last.g;
+    return v;
+  };
+  out.summary = Minimise(box, options, [&](const EvaluationRecord& r) {
+    out.history.push_back(DesignHistoryRow{r, last});
+    if (progress) progress(out.history.back());
+  });
+  out.optimum = problem.Evaluate(params.FromInternal(out.summary.best_x), true);
+  return out;
+}
+
+}  // namespace ringsim::inverse
