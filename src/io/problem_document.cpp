@@ -124,10 +124,17 @@ double ProblemDocument::Number(std::string_view path) const {
 
 bool ProblemDocument::IsInteger(std::string_view path) const {
   (void)Number(path);  // the key exists and is numeric
-  const toml::table root = ParseOrThrow(text_, file_label_);
-  if (const toml::node* node = root.at_path(path).node()) return node->is_integer();
-  const toml::table defaults = ParseOrThrow(ToToml(Build()), file_label_);
-  return defaults.at_path(path).node()->is_integer();
+  // The schema decides, not how the file writes the value (12 is a valid
+  // tangential_tension_N): an integer key rejects a fractional value with
+  // the loader's "expected an integer" before any range rule.
+  ProblemDocument probe = *this;
+  probe.Splice(path, "0.5");
+  try {
+    (void)probe.Build();
+  } catch (const InputError& e) {
+    return e.key() == path && e.reason().rfind("expected an integer", 0) == 0;
+  }
+  return false;
 }
 
 void ProblemDocument::SetNumber(std::string_view path, double file_value) {

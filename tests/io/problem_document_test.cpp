@@ -24,6 +24,8 @@ TEST(ProblemDocument, ReadsWrittenAndDefaultedNumbers) {
   EXPECT_GT(doc.Number("contact.eyring_stress_MPa"), 0.0);
   EXPECT_TRUE(doc.IsInteger("solver.nodes"));
   EXPECT_FALSE(doc.IsInteger("ring.face_width_mm"));
+  // Written as 12, still a real-valued key (the schema decides).
+  EXPECT_FALSE(doc.IsInteger("ring.tangential_tension_N"));
 }
 
 TEST(ProblemDocument, SetReplacesTheValueInPlace) {
