@@ -3,6 +3,7 @@
 // Exit codes: 0 ok, 1 usage, 2 input error (file:line: key: reason),
 // 3 solver failure (names crank angle, iteration, residual), 4 output error.
 #include <string>
+#include <vector>
 
 namespace ringsim::cli {
 
@@ -32,5 +33,28 @@ struct OptimiseArgs {
   bool quiet = false;
 };
 int RunOptimise(const OptimiseArgs& args);
+
+struct CalibrateArgs {
+  std::string problem;
+  std::string out_dir;  ///< "" → out/<problem name>_calibration
+  bool json = false;
+  bool quiet = false;
+};
+int RunCalibrate(const CalibrateArgs& args);
+
+/// `ringsim synthesize`: a synthetic friction trace (inverse::SyntheticTrace).
+struct SynthesizeArgs {
+  std::string problem;
+  std::string output;       ///< CSV file to write
+  double every_deg = 2.0;
+  double noise_N = 0.0;
+  unsigned long seed = 1;
+  double phase_deg = 0.0;
+  double offset_N = 0.0;
+  bool no_sigma = false;
+  std::vector<std::string> set;  ///< "path=literal" overrides of the problem (the "true" values)
+  std::string command_line;  ///< recorded in the file's comments
+};
+int RunSynthesize(const SynthesizeArgs& args);
 
 }  // namespace ringsim::cli

@@ -35,7 +35,29 @@ int main(int argc, char** argv) {
   optimise->add_flag("--json", opt.json, "Print optimisation.json on stdout");
   optimise->add_flag("-q,--quiet", opt.quiet, "No progress on stderr");
 
+  ringsim::cli::CalibrateArgs cal;
+  auto* calibrate = app.add_subcommand("calibrate", "Fit the [calibration] parameters to measured friction traces; write calibration.json, fit_<trace>.csv, calibrated.toml");
+  calibrate->add_option("problem", cal.problem, "Problem file (TOML) with a [calibration] section")->required();
+  calibrate->add_option("-o,--output", cal.out_dir, "Output folder (default out/<problem name>_calibration)");
+  calibrate->add_flag("--json", cal.json, "Print calibration.json on stdout");
+  calibrate->add_flag("-q,--quiet", cal.quiet, "No iteration log on stderr");
+
+  ringsim::cli::SynthesizeArgs syn;
+  auto* synthesize = app.add_subcommand("synthesize", "Write a synthetic friction trace (the simulated friction plus seeded noise) in the measurement format");
+  synthesize->add_option("problem", syn.problem, "Problem file (TOML) at the stated \"true\" parameters")->required();
+  synthesize->add_option("-o,--output", syn.output, "Measurement CSV to write")->required();
+  synthesize->add_option("--every-deg", syn.every_deg, "Sample spacing [deg], divides 720")->capture_default_str();
+  synthesize->add_option("--noise-N", syn.noise_N, "Standard deviation of the Gaussian noise [N]")->capture_default_str();
+  synthesize->add_option("--seed", syn.seed, "Noise seed")->capture_default_str();
+  synthesize->add_option("--phase-deg", syn.phase_deg, "Rig phase error: the sample at theta is the model at theta + phase [deg]")->capture_default_str();
+  synthesize->add_option("--offset-N", syn.offset_N, "Rig friction offset added to every sample [N]")->capture_default_str();
+  synthesize->add_flag("--no-sigma", syn.no_sigma, "Leave out the sigma_N column");
+  synthesize->add_option("--set", syn.set, "Override a problem key, PATH=VALUE (a TOML value, e.g. engine.speed_rpm=1000); repeatable");
+  for (int i = 0; i < argc; ++i) syn.command_line += (i ? " " : "") + std::string(i ? argv[i] : "ringsim");
+
   CLI11_PARSE(app, argc, argv);
+  if (calibrate->parsed()) return ringsim::cli::RunCalibrate(cal);
+  if (synthesize->parsed()) return ringsim::cli::RunSynthesize(syn);
   if (simulate->parsed()) return ringsim::cli::RunSimulate(sim);
   if (conjunction->parsed()) return ringsim::cli::RunConjunction(conj);
   if (optimise->parsed()) return ringsim::cli::RunOptimise(opt);

@@ -29,7 +29,7 @@ struct CalibrationOptions {
   /// Residual size (in σ) beyond which a robust loss discounts a sample [-].
   double loss_scale = 3.0;
   int max_iterations = 50;            ///< Levenberg–Marquardt iterations [-]
-  double function_tolerance = 1e-8;   ///< Ceres: relative cost change to stop [-]
+  double function_tolerance = 1e-6;   ///< Ceres: relative cost change to stop [-]
   double gradient_tolerance = 1e-10;  ///< Ceres: max-norm of the projected gradient to stop [-]
   double parameter_tolerance = 1e-8;  ///< Ceres: relative step size to stop [-]
   /// Central-difference step in internal coordinates, relative to the

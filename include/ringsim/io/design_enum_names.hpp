@@ -1,7 +1,8 @@
 #pragma once
-// File names of the [optimisation] enums, in the one table of
+// File names of the study-section enums ([optimisation], [calibration]), in the one table of
 // io/enum_names.hpp (kept in its own header so the design study adds to the
 // table without editing it).
+#include "ringsim/inverse/calibration.hpp"
 #include "ringsim/inverse/design_study.hpp"
 #include "ringsim/io/enum_names.hpp"
 
@@ -27,6 +28,14 @@ struct EnumNames<inverse::FilmAggregate> {
   using E = inverse::FilmAggregate;
   static constexpr std::array<EnumEntry<E>, 3> entries{
       {{E::kAuto, "auto"}, {E::kMin, "min"}, {E::kKs, "ks"}}};
+};
+
+// [calibration] loss = …
+template <>
+struct EnumNames<inverse::RobustLoss> {
+  using E = inverse::RobustLoss;
+  static constexpr std::array<EnumEntry<E>, 4> entries{
+      {{E::kNone, "none"}, {E::kHuber, "huber"}, {E::kCauchy, "cauchy"}, {E::kSoftL1, "soft_l1"}}};
 };
 
 }  // namespace ringsim::io

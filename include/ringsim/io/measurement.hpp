@@ -34,4 +34,9 @@ FrictionTrace LoadFrictionTrace(const std::string& path);
 /// errors and becomes FrictionTrace::source_file.
 FrictionTrace ParseFrictionTrace(std::string_view text, const std::string& file_label);
 
+/// The trace as a measurement CSV (the format above): metadata as
+/// `# key = value` lines (then `comment` lines, each prefixed "# "), the
+/// header, one row per sample; numbers in the shortest exact form.
+std::string FrictionTraceCsv(const FrictionTrace& trace, const std::vector<std::string>& comment = {});
+
 }  // namespace ringsim::io

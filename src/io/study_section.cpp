@@ -1,0 +1,86 @@
+// Shared pieces of the study-section loaders (see header).
+#include "study_section.hpp"
+
+#include "ringsim/common/input_error.hpp"
+
+namespace ringsim::io::detail {
+
+toml::table ParseRoot(const ProblemDocument& document) {
+  const std::string& file = document.file_label();
+#if TOML_EXCEPTIONS
+  try {
+    return toml::parse(document.text(), std::string_view(file));
+  } catch (const toml::parse_error& e) {
+    throw InputError(file, static_cast<int>(e.source().begin.line), "",
+                     "TOML syntax error: " + std::string(e.description()));
+  }
+#else
+  toml::parse_result parsed = toml::parse(document.text(), std::string_view(file));
+  if (!parsed)
+    throw InputError(file, static_cast<int>(parsed.error().source().begin.line), "",
+                     "TOML syntax error: " + std::string(parsed.error().description()));
+  return std::move(parsed).table();
+#endif
+}
+
+std::vector<TableEntry> ArrayOfTables(const Document& doc, const Section& parent,
+                                      const toml::table* parent_table, std::string_view key) {
+  std::vector<TableEntry> out;
+  const toml::node* node = parent_table ? parent_table->get(key) : nullptr;
+  if (!node) return out;
+  const toml::array* array = node->as_array();
+  if (!array) parent.Fail(key, "expected an array of tables ([[" + parent.Path(key) + "]] blocks)");
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& e = (*array)[i];
+    const std::string name = parent.Path(key) + "[" + std::to_string(i + 1) + "]";
+    if (!e.is_table())
+      throw InputError(doc.file, static_cast<int>(e.source().begin.line), name,
+                       "expected a table ([[" + parent.Path(key) + "]] block)");
+    out.push_back(TableEntry{Section(doc, e.as_table(), name, static_cast<int>(e.source().begin.line)),
+                             e.as_table()});
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> ReadOverrides(const TableEntry& entry,
+                                                               const ProblemDocument& document,
+                                                               const std::set<std::string>& forbidden,
+                                                               const std::string& forbidden_reason) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const Section set = entry.section.Sub("set");
+  if (!set.present()) return out;
+  ProblemDocument edited = document;
+  for (auto&& [k, node] : *entry.table->get("set")->as_table()) {
+    const std::string path(k.str());
+    if (!node.is_value())
+      set.Fail(path, "expected a value; write the problem key as one quoted path, e.g. "
+                     "set = { \"engine.speed_rpm\" = 2000 }");
+    if (forbidden.count(path)) set.Fail(path, forbidden_reason);
+    const std::string literal = set.Written(path);
+    try {
+      edited.SetLiteral(path, literal);
+      (void)edited.Build();
+    } catch (const InputError& e) {
+      set.Fail(path, literal + ": " +
+                         (e.key().empty() || e.key() == path ? e.reason() : e.key() + ": " + e.reason()));
+    }
+    out.emplace_back(path, literal);
+  }
+  return out;
+}
+
+std::string ReadParameterPath(const Section& s, const ProblemDocument& document, const char* what) {
+  const std::string path = s.RequireString("path");
+  bool integer = false;
+  try {
+    (void)document.Number(path);
+    integer = document.IsInteger(path);
+  } catch (const InputError& e) {
+    s.Fail("path", "\"" + path + "\" " + e.reason());
+  }
+  if (integer)
+    s.Fail("path", "\"" + path + "\" is an integer key; only real-valued keys can be " + what);
+  return path;
+}
+
+}  // namespace ringsim::io::detail
