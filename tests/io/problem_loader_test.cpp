@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <filesystem>
 
 #include "io_test_util.hpp"
@@ -19,6 +21,12 @@ using testing::Replace;
 
 cycle::Problem Parse(const std::string& text) { return ParseProblem(text, "test.toml", kDataDir); }
 
+// Every problem file shipped in problems/ (by name = file stem).
+constexpr const char* kShipped[] = {"seed_engine_1000rpm",       "seed_engine_1500rpm",
+                                    "seed_engine_2000rpm",       "seed_engine_1500rpm_trace",
+                                    "analytic_parabolic_ring",   "optimise_profile",
+                                    "calibrate_seed_engine"};
+
 class ShippedProblem : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ShippedProblem, LoadsAndValidates) {
@@ -31,19 +39,13 @@ TEST_P(ShippedProblem, LoadsAndValidates) {
   EXPECT_EQ(p.source_file, path);
 }
 
-INSTANTIATE_TEST_SUITE_P(Problems, ShippedProblem,
-                         ::testing::Values("seed_engine_1000rpm", "seed_engine_1500rpm",
-                                           "seed_engine_2000rpm", "seed_engine_1500rpm_trace",
-                                           "analytic_parabolic_ring", "optimise_profile"));
+INSTANTIATE_TEST_SUITE_P(Problems, ShippedProblem, ::testing::ValuesIn(kShipped));
 
 TEST(ShippedProblems, EveryTomlInProblemsIsCovered) {
-  int count = 0;
+  std::set<std::string> found, listed(std::begin(kShipped), std::end(kShipped));
   for (const auto& entry : std::filesystem::directory_iterator(kProblemsDir))
-    if (entry.path().extension() == ".toml") {
-      ++count;
-      EXPECT_NO_THROW(LoadProblem(entry.path().string())) << entry.path();
-    }
-  EXPECT_EQ(count, 6);
+    if (entry.path().extension() == ".toml") found.insert(entry.path().stem().string());
+  EXPECT_EQ(found, listed) << "add new problems/ files to kShipped";
 }
 
 TEST(ShippedProblems, SeedValuesInSi) {
