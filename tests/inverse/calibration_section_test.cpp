@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "ringsim/common/input_error.hpp"
@@ -112,6 +113,55 @@ TEST(CalibrationSection, AProblemWithoutTheSectionSaysSo) {
   const std::string base = Base();
   EXPECT_NE(ErrorOf(base.substr(0, base.find("\n[calibration]"))).find("has no [calibration] section"),
             std::string::npos);
+}
+
+}  // namespace
+}  // namespace ringsim::io
+
+#include "ringsim/common/validation.hpp"
+#include "ringsim/io/design_enum_names.hpp"
+
+namespace ringsim::io {
+namespace {
+
+// docs/formats.md's [calibration] table states the CalibrationOptions defaults.
+TEST(CalibrationSection, DocumentedDefaultsMatchTheOptionsStruct) {
+  std::ifstream in(std::string(RINGSIM_PROBLEMS_DIR) + "/../docs/formats.md");
+  ASSERT_TRUE(in);
+  std::map<std::string, std::string> documented;
+  std::string line;
+  bool in_table = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("### ", 0) == 0) in_table = line == "### [calibration]";
+    if (!in_table || line.rfind("| `", 0) != 0) continue;
+    const auto key_end = line.find('`', 3);
+    const std::string key = line.substr(3, key_end - 3);
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    std::string cell;
+    while (std::getline(row, cell, '|')) cells.push_back(cell);
+    std::string d = cells.size() > 3 ? cells[3] : "";
+    d.erase(0, d.find_first_not_of(' '));
+    d.erase(d.find_last_not_of(' ') + 1);
+    documented[key] = d;
+  }
+  const inverse::CalibrationOptions o;
+  using validation::FormatNumber;
+  const std::map<std::string, std::string> code = {
+      {"loss", "`\"" + std::string(ToString(o.loss)) + "\"`"},
+      {"loss_scale", FormatNumber(o.loss_scale)},
+      {"max_iterations", std::to_string(o.max_iterations)},
+      {"function_tolerance", FormatNumber(o.function_tolerance)},
+      {"gradient_tolerance", FormatNumber(o.gradient_tolerance)},
+      {"parameter_tolerance", FormatNumber(o.parameter_tolerance)},
+      {"difference_step", FormatNumber(o.difference_step)},
+      {"threads", std::to_string(o.threads)},
+      {"inner_load_tolerance", FormatNumber(o.inner_load_tolerance)},
+      {"identifiability_threshold", FormatNumber(o.identifiability_threshold)},
+      {"max_relative_std_error", FormatNumber(o.max_relative_std_error)},
+      {"correlation_warning", FormatNumber(o.correlation_warning)},
+  };
+  EXPECT_EQ(documented, code);
 }
 
 }  // namespace
