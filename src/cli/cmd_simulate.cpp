@@ -50,12 +50,4 @@ int RunSimulate(const SimulateArgs& args) {
   });
 }
 
-int RunCheck(const std::string& path, bool quiet) {
-  return Guarded([&] {
-    const cycle::Problem problem = io::LoadProblem(path);
-    if (!quiet) std::printf("%s: valid (problem '%s')\n", path.c_str(), problem.name.c_str());
-    return 0;
-  });
-}
-
 }  // namespace ringsim::cli

@@ -122,6 +122,10 @@ double ProblemDocument::Number(std::string_view path) const {
                    "is not a number, so it cannot be set or freed as one");
 }
 
+bool ProblemDocument::Has(std::string_view path) const {
+  return ParseOrThrow(text_, file_label_).at_path(path).node() != nullptr;
+}
+
 bool ProblemDocument::IsInteger(std::string_view path) const {
   (void)Number(path);  // the key exists and is numeric
   // The schema decides, not how the file writes the value (12 is a valid

@@ -40,6 +40,9 @@ class ProblemDocument {
   /// The problem the text describes now, validated by the loader.
   cycle::Problem Build() const;
 
+  /// Whether the text writes `path` (a key or a section, e.g. "calibration").
+  bool Has(std::string_view path) const;
+
   const std::string& text() const { return text_; }
   const std::string& file_label() const { return file_label_; }
   const std::string& base_dir() const { return base_dir_; }

@@ -1,0 +1,37 @@
+// `ringsim check PROBLEM`: validate a problem file, and its study sections
+// ([calibration], [optimisation]) when it has them, without running anything.
+#include <cstdio>
+#include <string>
+
+#include "commands.hpp"
+#include "guarded.hpp"
+#include "ringsim/io/calibration_section.hpp"
+#include "ringsim/io/optimisation_section.hpp"
+#include "ringsim/io/problem_document.hpp"
+#include "ringsim/io/problem_loader.hpp"
+
+namespace ringsim::cli {
+
+int RunCheck(const std::string& path, bool quiet) {
+  return Guarded([&] {
+    const cycle::Problem problem = io::LoadProblem(path);
+    // The study sections too, when present (their loaders read the
+    // measurement files and build every operating point).
+    const io::ProblemDocument document = io::ProblemDocument::Load(path);
+    std::string studies;
+    if (document.Has("calibration")) {
+      const io::CalibrationSetup setup = io::ReadCalibrationSection(document);
+      studies += ", [calibration]: " + std::to_string(setup.parameters.size()) + " parameters, " +
+                 std::to_string(setup.traces.size()) + " traces";
+    }
+    if (document.Has("optimisation")) {
+      const inverse::DesignStudy study = io::ReadOptimisationSection(document);
+      studies += ", [optimisation]: " + std::to_string(study.variables.size()) + " variables, " +
+                 std::to_string(study.points.size()) + " operating points";
+    }
+    if (!quiet) std::printf("%s: valid (problem '%s'%s)\n", path.c_str(), problem.name.c_str(), studies.c_str());
+    return 0;
+  });
+}
+
+}  // namespace ringsim::cli
