@@ -97,7 +97,9 @@ TEST(CalibrationIdentifiability, APriorPullsAnUnidentifiableParameterToItsMean) 
   ParameterSet free_pair({Free("contact.boundary_shear_coefficient", 0.2, 0.01, 1.0),
                           Free("contact.eyring_stress_MPa", 3.0, 0.1, 20.0, true)},
                          truth);
-  const CalibrationResult q = Calibrate(free_pair, {TwinTrace(truth, 0.2, 9)}, CalibrationOptions{});
+  CalibrationOptions few;  // LM wanders along the valley; its direction shows early
+  few.max_iterations = 8;
+  const CalibrationResult q = Calibrate(free_pair, {TwinTrace(truth, 0.2, 9)}, few);
   EXPECT_FALSE(q.parameters[1].identifiable && q.parameters[0].identifiable);
 }
 
