@@ -2,6 +2,7 @@
 // Internal to the lubricant module: fixed points and constants of the laws
 // (SPEC §4), shared by the model and its validation.
 #include <algorithm>
+#include <memory>
 
 #include "ringsim/lubricant/lubricant.hpp"
 
@@ -17,6 +18,10 @@ inline constexpr double kRoelandsZFactor_1_Pa = 5.1e-9;  ///< Z = α0/(5.1e-9 (l
 inline constexpr double kRoelandsTemperature_K = 138.0;  ///< Roelands' T∞ (−135 °C)
 /// Walther / ASTM D341 offset added to ν [cSt].
 inline constexpr double kWaltherOffset_cSt = 0.7;
+
+/// Houpert's (1 + x)^Z tabulated for the film solver (isothermal_oil.cpp);
+/// null when Z is so large that the table would need too many terms.
+std::shared_ptr<const HoupertPressureTable> MakeHoupertPressureTable(double Z);
 
 /// Gauge pressure the models use. Absolute pressures below zero (solver
 /// iterates, tension) are read as zero absolute, so g ≥ −p_atm keeps every

@@ -54,6 +54,8 @@ Lubricant::Lubricant(const OilSpec& spec) : spec_(spec) {
   houpert_S0_ = -std::log(q) / std::log((kT100_K - kRoelandsTemperature_K) /
                                         (kT40_K - kRoelandsTemperature_K));
   houpert_Z_ = spec.pressure_viscosity_1_Pa / (kRoelandsZFactor_1_Pa * houpert_L_);
+  if (spec.viscosity_model == ViscosityModel::kHoupert)
+    houpert_table_ = MakeHoupertPressureTable(houpert_Z_);
 }
 
 namespace {

@@ -4,7 +4,9 @@
 // ASTM D341, or Vogel), density (Dowson–Higginson with a thermal term) and
 // shear thinning (Cross). Pressures are absolute [Pa]; the models act on
 // the gauge p − p_atm.
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace ringsim::lubricant {
 
@@ -40,10 +42,26 @@ struct OilSpec {
   bool IsValid(std::string* why) const;
 };
 
+/// Houpert's pressure factor q(x) = (1 + x)^Z, x = g/1.96e8, for one oil (Z
+/// does not depend on temperature): uniform pieces of x, on each the
+/// binomial (Taylor) series about the piece centre truncated where its
+/// remainder is below 1e-17 q. Within roundoff of std::pow, so the pieces
+/// join continuously to the last bits (docs/theory.md, Lubricant).
+struct HoupertPressureTable {
+  double x_lo = 0.0;         ///< first piece starts here (g = −p_atm)
+  double width = 0.0, inv_width = 0.0;
+  int pieces = 0;
+  int terms = 0;             ///< coefficients per piece (degree + 1)
+  std::vector<double> centre;  ///< x at the centre of each piece
+  std::vector<double> coef;    ///< pieces × terms, a_j of Σ a_j (x − centre)^j
+};
+
 /// The oil at one temperature, reduced to a few constants so that the film
 /// solver can evaluate η(p), ρ(p) and their pressure derivatives at every
-/// node and iteration cheaply (one log1p and one exp per node for Houpert).
-/// Same models and results as Lubricant; built by Lubricant::AtTemperature.
+/// node and iteration cheaply (Houpert: a short polynomial for (1 + x)^Z
+/// and one exponential per node, both without libm calls).
+/// Same models and results as Lubricant (within 1e-15 relative); built by
+/// Lubricant::AtTemperature.
 struct IsothermalOil {
   ViscosityModel model = ViscosityModel::kIsoviscous;
   double log_eta_offset = 0.0;  ///< iso/Barus: ln η0(T); Houpert: ln η40 − (ln η40 + 9.67)
@@ -53,6 +71,8 @@ struct IsothermalOil {
   bool dowson_higginson = false;
   double rho_T_kg_m3 = 0.0;     ///< ρ0 × thermal factor at this temperature [kg/m³]
   double dh_a_1_Pa = 0.0, dh_b_1_Pa = 0.0;
+  /// Houpert: the oil's table of (1 + x)^Z (shared, immutable; null = std::pow).
+  std::shared_ptr<const HoupertPressureTable> houpert_table;
 
   /// Low-shear viscosity η(p) [Pa·s] and d ln η/dp [1/Pa].
   void Viscosity(double p_Pa, double* eta_Pa_s, double* dlneta_dp) const;
@@ -99,6 +119,7 @@ class Lubricant {
   double vogel_a_ = 0.0, vogel_b_ = 0.0;
   // Houpert (T0 = 40 °C, η0 = η40): ln η0 + 9.67, S0 and Z.
   double houpert_L_ = 0.0, houpert_S0_ = 0.0, houpert_Z_ = 0.0;
+  std::shared_ptr<const HoupertPressureTable> houpert_table_;
 };
 
 }  // namespace ringsim::lubricant
