@@ -5,13 +5,77 @@
 #include <cmath>
 #include <sstream>
 
+#include "ringsim/reynolds/film_balance.hpp"
+
 namespace ringsim::cycle {
+namespace {
+
+void FaceAsperity(const void* model, double h_m, double* load, double* slope) {
+  static_cast<const ConjunctionModel*>(model)->face_asperity_load().Evaluate(h_m, load, slope);
+}
+
+/// Film and h_m in one bordered Newton iteration (reynolds/film_balance.hpp);
+/// false when not applicable or not converged (the caller then iterates
+/// on h_m with separate Reynolds solves, as before).
+bool SolveCombined(const ConjunctionModel& model, const ConjunctionCondition& c,
+                   double applied_N_per_m, double h_guess_m, ConjunctionWorkspace& ws,
+                   BalanceSummary& s) {
+  const CycleOptions& opt = model.problem().cycle;
+  const auto& g = model.grid();
+  const int n = g.nodes();
+  ws.h_node_m.resize(n);
+  ws.h_face_m.resize(n - 1);
+  reynolds::Reynolds1DInput in;
+  in.h_node_m = ws.h_node_m;
+  in.h_face_m = ws.h_face_m;
+  in.sliding_m_s = c.sliding_m_s;
+  in.entrainment_m_s = 0.5 * c.sliding_m_s;  // SPEC §1: ring at rest, u = U/2
+  in.p_combustion_Pa = c.p_combustion_Pa;
+  in.p_crankcase_Pa = c.p_crankcase_Pa;
+  in.temperature_K = c.temperature_K;
+  in.dt_s = c.dt_s;
+  in.rho_h_old_kg_m2 = c.rho_h_old_kg_m2;
+  reynolds::FilmLoadBalance bal;
+  bal.s_node_m = model.profile_node_m();
+  bal.s_face_m = model.profile_face_m();
+  bal.applied_N_per_m = applied_N_per_m;
+  bal.min_film_m = opt.min_film_m;
+  bal.max_film_m = opt.max_film_m;
+  bal.load_tolerance = opt.load_tolerance;
+  bal.asperity = &FaceAsperity;
+  bal.asperity_context = &model;
+  const double h = std::clamp(h_guess_m, opt.min_film_m, opt.max_film_m);
+  // Warm start moved along dp/dh_m of the last solve, as SolveConjunctionLoads.
+  const double p_cav = model.problem().reynolds.cavitation_pressure_Pa;
+  const double dh = h - ws.last_h_min_m;
+  if (ws.last_h_min_m > 0.0 && std::abs(dh) <= 0.25 * ws.last_h_min_m)
+    reynolds::PredictUniformShift(dh, p_cav, ws.reynolds);
+  const auto r = reynolds::SolveReynoldsWithLoad(g, model.oil(), model.problem().reynolds, in,
+                                                 ws.h_node_m, ws.h_face_m, h, bal, ws.reynolds);
+  if (!r.applicable) return false;
+  s.reynolds_solves += r.evaluations;
+  ws.last_h_min_m = r.h_min_m;
+  if (!r.converged) return false;
+  s.converged = true;
+  s.h_min_m = r.h_min_m;
+  s.relative_residual = r.relative_residual;
+  s.iterations = r.evaluations;
+  s.loads.film_N_per_m = r.film_N_per_m;
+  s.loads.film_gauge_N_per_m = r.film_gauge_N_per_m;
+  s.loads.asperity_N_per_m = r.asperity_N_per_m;
+  s.loads.slope_N_per_m2 = r.slope_N_per_m2;
+  s.loads.reynolds = r.reynolds;
+  return true;
+}
+
+}  // namespace
 
 BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const ConjunctionCondition& c,
                                   double applied_N_per_m, double h_guess_m,
                                   ConjunctionWorkspace& ws) {
   const CycleOptions& opt = model.problem().cycle;
   BalanceSummary s;
+  if (SolveCombined(model, c, applied_N_per_m, h_guess_m, ws, s)) return s;
   // The total load W(h) decreases monotonically with h: a residual > 0
   // means the film is too thin. The bracket [lo, hi] always holds the root.
   double lo = opt.min_film_m, hi = opt.max_film_m;

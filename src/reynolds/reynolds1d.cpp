@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ringsim/common/input_error.hpp"
+#include "ringsim/reynolds/film_balance.hpp"
 #include "assembly.hpp"
 #include "projected_tridiagonal.hpp"
 #include "tridiagonal.hpp"
@@ -221,7 +222,8 @@ void Reynolds1DWorkspace::Resize(int nodes) {
   if (static_cast<int>(p_Pa.size()) == nodes) return;
   for (auto* v : {&p_Pa, &rho_kg_m3, &eta_Pa_s, &drho_dp, &dlneta_dp, &thinning, &residual, &a_diag, &lower,
                   &diag, &upper, &rhs, &t_diag, &t_rhs, &t_upper, &p_prev, &t_lower, &t_bound, &scratch,
-                  &rho_over_eta, &d_rho_over_eta_dp, &p_properties_Pa, &dp_dh})
+                  &rho_over_eta, &d_rho_over_eta_dp, &p_properties_Pa, &dp_dh, &b_sensitivity, &b_step,
+                  &b_rhs})
     v->assign(nodes, 0.0);
   properties_valid = false;
   dp_dh_valid = false;
@@ -256,21 +258,41 @@ double FaceMassFlux(const Grid1D& grid, const Reynolds1DWorkspace& ws, int f) {
   return ws.couette_face[f] - ws.k_face[f] * (ws.p_Pa[f + 1] - ws.p_Pa[f]) / grid.dx_m;
 }
 
+namespace {
+
+/// −∂F_i/∂h_m at node i for a uniform film shift, ρ and η held (k ∝ h³ →
+/// dk/dh = 3k/h; Couette u ρ h → u ρ; squeeze dx ρ h/dt → dx ρ/dt).
+struct FilmShiftDerivative {
+  FilmShiftDerivative(const Grid1D& g, const Reynolds1DInput& in, const Reynolds1DWorkspace& ws)
+      : in(in), ws(ws), inv_dx(1.0 / g.dx_m), squeeze(in.dt_s > 0.0),
+        squeeze_factor(squeeze ? g.dx_m / in.dt_s : 0.0) {}
+  double operator()(int i) const {
+    const auto& p = ws.p_Pa;
+    // dk/dh = 3k/h = ½((ρ/η)_f + (ρ/η)_{f+1}) h²/4, without a division.
+    auto dk = [&](int f) {
+      const double h = in.h_face_m[f];
+      return 0.125 * (ws.rho_over_eta[f] + ws.rho_over_eta[f + 1]) * h * h;
+    };
+    auto rho_face = [&](int f) { return 0.5 * (ws.rho_kg_m3[f] + ws.rho_kg_m3[f + 1]); };
+    double db = -in.entrainment_m_s * (rho_face(i) - rho_face(i - 1));
+    if (squeeze) db -= squeeze_factor * ws.rho_kg_m3[i];
+    const double dA_p = (dk(i - 1) * (p[i] - p[i - 1]) + dk(i) * (p[i] - p[i + 1])) * inv_dx;
+    return db - dA_p;
+  }
+  const Reynolds1DInput& in;
+  const Reynolds1DWorkspace& ws;
+  double inv_dx;
+  bool squeeze;
+  double squeeze_factor;
+};
+
+}  // namespace
+
 double LoadSensitivity(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWorkspace& ws) {
-  // ∂F/∂h_m at the converged p and active set (ρ, η held): k ∝ h³ → dk/dh = 3k/h;
-  // Couette u ρ h → u ρ; squeeze dx ρ h/dt → dx ρ/dt.
+  // J dp/dh_m = −∂F/∂h_m at the converged p and active set.
   const int n = g.nodes();
   const double dx = g.dx_m;
-  const double inv_dx = 1.0 / dx;
-  const bool squeeze = in.dt_s > 0.0;
-  const double squeeze_factor = squeeze ? dx / in.dt_s : 0.0;
-  // dk/dh = 3k/h = ½((ρ/η)_f + (ρ/η)_{f+1}) h²/4, without a division.
-  auto dk = [&](int f) {
-    const double h = in.h_face_m[f];
-    return 0.125 * (ws.rho_over_eta[f] + ws.rho_over_eta[f + 1]) * h * h;
-  };
-  auto rho_face = [&](int f) { return 0.5 * (ws.rho_kg_m3[f] + ws.rho_kg_m3[f + 1]); };
-  const auto& p = ws.p_Pa;
+  const FilmShiftDerivative minus_dF_dh(g, in, ws);
   for (int i = 1; i + 1 < n; ++i) {
     if (ws.cavitated[i]) {
       ws.t_diag[i] = 1.0;
@@ -279,11 +301,8 @@ double LoadSensitivity(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWor
       ws.t_lower[i] = 0.0;
       continue;
     }
-    double db = -in.entrainment_m_s * (rho_face(i) - rho_face(i - 1));
-    if (squeeze) db -= squeeze_factor * ws.rho_kg_m3[i];
-    const double dA_p = (dk(i - 1) * (p[i] - p[i - 1]) + dk(i) * (p[i] - p[i + 1])) * inv_dx;
     ws.t_diag[i] = ws.diag[i];
-    ws.t_rhs[i] = db - dA_p;
+    ws.t_rhs[i] = minus_dF_dh(i);
     ws.t_upper[i] = ws.upper[i];
     ws.t_lower[i] = ws.lower[i];
   }
@@ -305,6 +324,161 @@ void PredictUniformShift(double dh_m, double p_cav, Reynolds1DWorkspace& ws) {
   for (int i = 1; i + 1 < n; ++i)
     if (!ws.cavitated[i]) ws.p_Pa[i] = std::max(p_cav, ws.p_Pa[i] + dh_m * ws.dp_dh[i]);
   ws.dp_dh_valid = false;
+}
+
+
+FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant& oil,
+                                     const ReynoldsOptions& opt, const Reynolds1DInput& in,
+                                     std::vector<double>& h_node, std::vector<double>& h_face,
+                                     double h_guess_m, const FilmLoadBalance& bal,
+                                     Reynolds1DWorkspace& ws) {
+  FilmLoadResult r;
+  const int n = g.nodes();
+  if (opt.method != Method::kLcp || oil.spec().shear_thinning || bal.asperity == nullptr ||
+      !(bal.applied_N_per_m > 0.0)) {
+    r.applicable = false;
+    return r;
+  }
+  if (static_cast<int>(h_node.size()) != n || static_cast<int>(h_face.size()) != n - 1 ||
+      in.h_node_m.data() != h_node.data() || in.h_face_m.data() != h_face.data() ||
+      (in.dt_s > 0.0 && static_cast<int>(in.rho_h_old_kg_m2.size()) != n))
+    throw SolverError("SolveReynoldsWithLoad: film arrays do not match the grid");
+  ws.Resize(n);
+  const double p_cav = opt.cavitation_pressure_Pa;
+  if (!ws.warm) InitialGuess(in, p_cav, ws);
+  ws.p_Pa[0] = in.p_combustion_Pa;
+  ws.p_Pa[n - 1] = in.p_crankcase_Pa;
+  ws.cavitated[0] = ws.cavitated[n - 1] = 0;
+  ws.warm = false;
+  ws.dp_dh_valid = false;
+  const bool nonlinear = PressureDependent(oil);
+  const lubricant::IsothermalOil iso = oil.AtTemperature(in.temperature_K);
+  UpdateThinning(oil, in, ws);  // factor 1 (no shear thinning): independent of h
+  detail::BeginProperties(oil, iso, ws);
+  const double dx = g.dx_m;
+  const double applied = bal.applied_N_per_m;
+  const double p_scale0 = std::max({std::abs(in.p_combustion_Pa - in.p_crankcase_Pa),
+                                    1e-2 * std::max({p_cav, in.p_combustion_Pa, in.p_crankcase_Pa}),
+                                    1.0});
+  double h = std::clamp(h_guess_m, bal.min_film_m, bal.max_film_m);
+  double slope = NAN;
+  bool have_sensitivity = false;
+  constexpr int kProjectedIterations = 8;  // as SolveActiveSet
+  for (int it = 0; it < bal.max_iterations; ++it) {
+    for (int i = 0; i < n; ++i) h_node[i] = h + bal.s_node_m[i];
+    for (int f = 0; f + 1 < n; ++f) h_face[f] = h + bal.s_face_m[f];
+    UpdateProperties(iso, ws);
+    Assemble(g, in, ws, /*jacobian=*/nonlinear);
+    ++r.evaluations;
+    // Natural residual and the active-set rule, as SolveActiveSet.
+    double r_max = 0.0, scale = p_scale0;
+    int active = 0;
+    for (int i = 1; i + 1 < n; ++i) {
+      const double gap = ws.p_Pa[i] - p_cav;
+      const double F = ws.residual[i];
+      r_max = std::max(r_max, std::abs(std::min(gap, F / ws.a_diag[i])));
+      scale = std::max(scale, std::abs(gap));
+      ws.cavitated[i] = F > ws.a_diag[i] * gap ? 1 : 0;
+      active += ws.cavitated[i];
+    }
+    double film = 0.5 * (ws.p_Pa[0] + ws.p_Pa[n - 1]);
+    for (int i = 1; i + 1 < n; ++i) film += ws.p_Pa[i];
+    film *= dx;
+    double w_a, dw_a;
+    bal.asperity(bal.asperity_context, h, &w_a, &dw_a);
+    const double residual = film + w_a - applied;
+    r.h_min_m = h;
+    r.film_N_per_m = film;
+    r.asperity_N_per_m = w_a;
+    r.relative_residual = std::abs(residual) / applied;
+    r.reynolds.iterations = it;
+    r.reynolds.active_nodes = active;
+    if (!std::isfinite(r_max) || !std::isfinite(residual)) break;
+    if (r_max <= std::max(opt.tolerance, 1e-11) * scale && r.relative_residual <= bal.load_tolerance) {
+      r.reynolds.active_nodes = 0;
+      for (int i = 1; i + 1 < n; ++i) {
+        ws.cavitated[i] = ws.p_Pa[i] - p_cav <= 1e-9 * scale ? 1 : 0;
+        r.reynolds.active_nodes += ws.cavitated[i];
+      }
+      double gauge = 0.5 * (ws.p_Pa[0] + ws.p_Pa[n - 1] - 2.0 * p_cav);
+      for (int i = 1; i + 1 < n; ++i) gauge += ws.p_Pa[i] - p_cav;
+      r.film_gauge_N_per_m = gauge * dx;
+      r.slope_N_per_m2 = have_sensitivity ? slope : NAN;
+      r.reynolds.converged = true;
+      r.converged = true;
+      ws.warm = true;
+      ws.dp_dh_valid = have_sensitivity;  // dp/dh_m of the last step's active set
+      return r;
+    }
+    // Bordered Newton step. For the current active set: J δ0 = −F and
+    // J y = −∂F/∂h_m on free rows (cavitated rows pinned: δ0 = p_cav − p,
+    // y = 0), one factorisation for both. Then the load row
+    //   Σ w (δ0 + y δh) + W_a' δh = −residual
+    // gives δh, and δp = δ0 + y δh.
+    const FilmShiftDerivative minus_dF_dh(g, in, ws);
+    for (int i = 1; i + 1 < n; ++i) {
+      ws.b_sensitivity[i] = minus_dF_dh(i);
+      if (ws.cavitated[i]) {
+        ws.t_lower[i] = ws.t_upper[i] = 0.0;
+        ws.t_diag[i] = 1.0;
+        ws.t_rhs[i] = p_cav - ws.p_Pa[i];
+        ws.b_rhs[i] = 0.0;
+      } else {
+        ws.t_lower[i] = ws.lower[i];
+        ws.t_upper[i] = ws.upper[i];
+        ws.t_diag[i] = ws.diag[i];
+        ws.t_rhs[i] = -ws.residual[i];
+        ws.b_rhs[i] = ws.b_sensitivity[i];
+      }
+    }
+    ws.t_lower[1] = 0.0;
+    ws.t_upper[n - 2] = 0.0;
+    ws.dp_dh[0] = ws.dp_dh[n - 1] = 0.0;
+    detail::SolveTridiagonal2(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.b_rhs, 1, n - 2,
+                              ws.b_step, ws.dp_dh);
+    double dW0 = 0.0, dWdh = 0.0;
+    for (int i = 1; i + 1 < n; ++i) {
+      dW0 += ws.b_step[i];
+      dWdh += ws.dp_dh[i];
+    }
+    dW0 *= dx;
+    slope = dWdh * dx + dw_a;
+    have_sensitivity = true;
+    if (!(slope < 0.0) || !std::isfinite(slope)) break;  // not a decreasing load: fall back
+    // δh with the step limited to a factor of 4 in h_m (as the separate
+    // iteration) and to the bounds.
+    double h_next = h - (residual + dW0) / slope;
+    h_next = std::clamp(h_next, 0.25 * h, 4.0 * h);
+    h_next = std::clamp(h_next, bal.min_film_m, bal.max_film_m);
+    const double dh = h_next - h;
+    const int split = it < kProjectedIterations ? SplitNode(ws, n, p_cav) : -1;
+    if (split > 0) {
+      // One cavitated block: the linearised complementarity problem at the
+      // new h_m, F + J δ + ∂F/∂h δh ≥ 0, solved directly (as SolveActiveSet).
+      for (int i = 1; i + 1 < n; ++i) {
+        ws.t_lower[i] = ws.lower[i];
+        ws.t_upper[i] = ws.upper[i];
+        ws.t_diag[i] = ws.diag[i];
+        ws.t_rhs[i] = -ws.residual[i] + ws.b_sensitivity[i] * dh;
+        ws.t_bound[i] = p_cav - ws.p_Pa[i];
+      }
+      ws.t_lower[1] = 0.0;
+      ws.t_upper[n - 2] = 0.0;
+      detail::SolveSplitProjected(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.t_bound, 1, n - 2,
+                                  split, ws.scratch);
+      for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.scratch[i];
+    } else {
+      for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.b_step[i] + ws.dp_dh[i] * dh;
+    }
+    if (h_next == h && (h == bal.min_film_m || h == bal.max_film_m) && it > 0) break;  // on a bound
+    h = h_next;
+  }
+  // Not converged: the pressures are a usable warm start if finite.
+  bool finite = true;
+  for (double v : ws.p_Pa) finite = finite && std::isfinite(v);
+  ws.warm = finite;
+  if (!finite) ws.properties_valid = false;
+  return r;
 }
 
 }  // namespace ringsim::reynolds

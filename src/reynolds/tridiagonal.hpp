@@ -61,3 +61,29 @@ inline void SolveTridiagonal(const std::vector<double>& lower, std::vector<doubl
 }
 
 }  // namespace ringsim::reynolds::detail
+
+namespace ringsim::reynolds::detail {
+
+/// One Thomas pass for two right-hand sides of the same matrix (rows
+/// [first, last], as SolveTridiagonal; the two substitutions interleave).
+/// diag, rhs_a, rhs_b are overwritten; solutions into x_a, x_b.
+inline void SolveTridiagonal2(const std::vector<double>& lower, std::vector<double>& diag,
+                              const std::vector<double>& upper, std::vector<double>& rhs_a,
+                              std::vector<double>& rhs_b, int first, int last,
+                              std::vector<double>& x_a, std::vector<double>& x_b) {
+  diag[first] = 1.0 / diag[first];
+  for (int i = first + 1; i <= last; ++i) {
+    const double m = lower[i] * diag[i - 1];
+    diag[i] = 1.0 / (diag[i] - m * upper[i - 1]);
+    rhs_a[i] -= m * rhs_a[i - 1];
+    rhs_b[i] -= m * rhs_b[i - 1];
+  }
+  x_a[last] = rhs_a[last] * diag[last];
+  x_b[last] = rhs_b[last] * diag[last];
+  for (int i = last - 1; i >= first; --i) {
+    x_a[i] = (rhs_a[i] - upper[i] * x_a[i + 1]) * diag[i];
+    x_b[i] = (rhs_b[i] - upper[i] * x_b[i + 1]) * diag[i];
+  }
+}
+
+}  // namespace ringsim::reynolds::detail

@@ -71,6 +71,9 @@ struct Reynolds1DWorkspace {
   /// dp/dh_m of the last LoadSensitivity, valid while p is that solve's.
   std::vector<double> dp_dh;
   bool dp_dh_valid = false;
+  /// Scratch of the bordered Newton iteration (film_balance.hpp): −∂F/∂h_m
+  /// per node and the Newton step for fixed h_m.
+  std::vector<double> b_sensitivity, b_step, b_rhs;
 };
 
 /// Solves for p. Throws ringsim::SolverError only on invalid input sizes;

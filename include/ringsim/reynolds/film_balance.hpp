@@ -1,0 +1,58 @@
+#pragma once
+// Reynolds with the radial balance of a rigid ring in one Newton iteration
+// (SPEC §5, §7; docs/theory.md, "Film and load in one Newton iteration"):
+// unknowns p (interior nodes) and h_m, equations the complementarity
+// problem of reynolds1d.hpp on the film h = h_m + s(x) and
+//   ∫ p dx + W_a(h_m) = w_applied.
+// The Jacobian is the tridiagonal ∂F/∂p bordered by ∂F/∂h_m (a column) and
+// the trapezoid weights (a row); it is solved by eliminating h_m with two
+// right-hand sides of one Thomas pass. Every iteration costs one evaluation
+// of the film, where solving Reynolds to convergence at each h_m of a
+// Newton iteration on h_m costs two or more.
+#include <span>
+#include <vector>
+
+#include "ringsim/lubricant/lubricant.hpp"
+#include "ringsim/reynolds/grid.hpp"
+#include "ringsim/reynolds/options.hpp"
+#include "ringsim/reynolds/reynolds1d.hpp"
+
+namespace ringsim::reynolds {
+
+/// The rigid film and the load it must carry.
+struct FilmLoadBalance {
+  std::span<const double> s_node_m, s_face_m;  ///< face profile above h_m (nodes, faces) [m]
+  double applied_N_per_m = 0.0;                ///< load to carry, ∫ p dx + W_a [N/m]
+  double min_film_m = 0.0, max_film_m = 0.0;   ///< bounds of h_m [m]
+  double load_tolerance = 1e-7;                ///< |residual| / applied at convergence [-]
+  int max_iterations = 16;
+  /// Asperity load W_a(h_m) [N/m] and its slope [N/m per m].
+  void (*asperity)(const void* context, double h_min_m, double* load, double* slope) = nullptr;
+  const void* asperity_context = nullptr;
+};
+
+struct FilmLoadResult {
+  bool converged = false;
+  bool applicable = true;   ///< false: this problem needs the separate iteration
+  double h_min_m = 0.0;
+  int evaluations = 0;      ///< film evaluations, each at a new h_m
+  double film_N_per_m = 0.0, film_gauge_N_per_m = 0.0, asperity_N_per_m = 0.0;
+  double slope_N_per_m2 = 0.0;     ///< d(film + asperity)/dh_m of the last step
+  double relative_residual = 0.0;  ///< |∫p dx + W_a − applied| / applied
+  Reynolds1DSummary reynolds;
+};
+
+/// Solves for p and h_m from the guess h_guess_m and the pressures in ws
+/// (warm or not). `input` gives the condition; its film spans must view
+/// h_node, h_face (sized N, N−1), which receive h_m + s. Applicable to the
+/// LCP method without shear thinning (the thinning factor depends on h);
+/// otherwise returns applicable = false at once. Not converged (within
+/// max_iterations, or a step that leaves the bounds or a non-decreasing
+/// load) leaves the caller to fall back on the separate iteration.
+FilmLoadResult SolveReynoldsWithLoad(const Grid1D& grid, const lubricant::Lubricant& oil,
+                                     const ReynoldsOptions& options, const Reynolds1DInput& input,
+                                     std::vector<double>& h_node, std::vector<double>& h_face,
+                                     double h_guess_m, const FilmLoadBalance& balance,
+                                     Reynolds1DWorkspace& ws);
+
+}  // namespace ringsim::reynolds
