@@ -1,7 +1,9 @@
 // A design study end to end (see header).
 #include "ringsim/inverse/design_run.hpp"
 
+#include <any>
 #include <cmath>
+#include <memory>
 
 #include "ringsim/common/input_error.hpp"
 
@@ -29,18 +31,22 @@ DesignResult RunDesignStudy(const DesignProblem& problem, const DesignProgress& 
   }
   box.start = params.ToInternal(params.initial_values());
   box.constraints = problem.constraints().size();
-  DesignEvaluation last;
+  // Each call returns its evaluation as the payload (no shared state: the
+  // finite-difference neighbours may be evaluated on several threads).
+  using Shared = std::shared_ptr<const DesignEvaluation>;
   box.model = [&](const std::vector<double>& x) {
-    last = problem.Evaluate(params.FromInternal(x));
+    auto e = std::make_shared<const DesignEvaluation>(problem.Evaluate(params.FromInternal(x)));
     ModelValues v;
-    v.failed = last.failed;
-    v.failure = last.failure;
-    v.objective = last.objective / out.objective_scale;
-    v.constraints = last.g;
+    v.failed = e->failed;
+    v.failure = e->failure;
+    v.objective = e->objective / out.objective_scale;
+    v.constraints = e->g;
+    v.payload = Shared(std::move(e));
     return v;
   };
   out.summary = Minimise(box, options, [&](const EvaluationRecord& r) {
-    out.history.push_back(DesignHistoryRow{r, last});
+    out.history.push_back(DesignHistoryRow{r, *std::any_cast<const Shared&>(r.values.payload)});
+    out.history.back().record.values.payload.reset();
     if (progress) progress(out.history.back());
   });
   out.optimum = problem.Evaluate(params.FromInternal(out.summary.best_x), true);

@@ -13,6 +13,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "parallel_for.hpp"
 #include "ringsim/common/validation.hpp"
 
 namespace ringsim::inverse {
@@ -69,6 +70,7 @@ struct Context {
   std::string stage;
   int run_evaluations = 0;
   OwnStop stop = OwnStop::kNone;
+  bool total_cap_reached = false;  // max_total_evaluations: no further run starts
   std::exception_ptr error;  // an exception of the model, rethrown after the run
   Cached cache;
   // Best point of the current run (for the polish that follows a global stage).
@@ -102,13 +104,48 @@ struct Context {
   Rank best_rank;
   Rank run_best_rank;
 
-  ModelValues Evaluate(const double* u, bool gradient_neighbour) {
-    if (run_evaluations >= options->max_evaluations) {
+  // Stops the run (NLopt forced_stop) when `count` more evaluations would
+  // pass a limit or the time is up.
+  void CheckLimits(std::size_t count) {
+    const int c = static_cast<int>(count);
+    if (options->max_total_evaluations > 0 && summary->evaluations + c > options->max_total_evaluations)
+      total_cap_reached = true;
+    if (run_evaluations + c > options->max_evaluations || total_cap_reached) {
       stop = OwnStop::kEvaluations;
       throw nlopt::forced_stop();
     }
     if (options->max_time_s > 0.0 && Seconds(started, Clock::now()) >= options->max_time_s) {
       stop = OwnStop::kTime;
+      throw nlopt::forced_stop();
+    }
+  }
+
+  // One model call, safe to run on several threads at once (it touches no
+  // shared state); an exception is kept for Record to rethrow.
+  struct Call {
+    std::vector<double> x;
+    ModelValues values;
+    double seconds = 0.0;
+    std::exception_ptr error;
+  };
+  Call Compute(const double* u) const {
+    Call c;
+    c.x = ToX(u);
+    const auto t0 = Clock::now();
+    try {
+      c.values = problem->model(c.x);
+    } catch (...) {
+      c.error = std::current_exception();
+    }
+    c.seconds = Seconds(t0, Clock::now());
+    return c;
+  }
+
+  // The bookkeeping of one call, in call order: counts, failure handling,
+  // best points, the observer.
+  ModelValues Record(const double* u, Call call, bool gradient_neighbour) {
+    if (call.error) {
+      error = call.error;
       throw nlopt::forced_stop();
     }
     const std::size_t n = problem->lower.size();
@@ -117,16 +154,9 @@ struct Context {
     rec.start = start;
     rec.stage = stage;
     rec.gradient = gradient_neighbour;
-    rec.x = ToX(u);
-    const auto t0 = Clock::now();
-    try {
-      rec.values = problem->model(rec.x);
-    } catch (...) {
-      error = std::current_exception();
-      throw nlopt::forced_stop();
-    }
-    rec.seconds = Seconds(t0, Clock::now());
-    summary->model_time_s += rec.seconds;
+    rec.x = std::move(call.x);
+    rec.values = std::move(call.values);
+    rec.seconds = call.seconds;
     ++summary->evaluations;
     ++run_evaluations;
     ModelValues& v = rec.values;
@@ -159,36 +189,86 @@ struct Context {
       run_best_u.assign(u, u + n);
     }
     if (*observer) (*observer)(rec);
-    return v;
+    return std::move(rec.values);
   }
 
-  // Values (and, when asked, forward-difference gradients in u) at u.
+  ModelValues Evaluate(const double* u) {
+    CheckLimits(1);
+    Call call = Compute(u);
+    summary->model_time_s += call.seconds;
+    return Record(u, std::move(call), false);
+  }
+
+  // The finite-difference neighbours of one gradient: evaluated on
+  // fd_threads threads (independent model calls), recorded in order.
+  std::vector<ModelValues> EvaluateNeighbours(const std::vector<std::vector<double>>& us) {
+    CheckLimits(us.size());
+    std::vector<Call> calls(us.size());
+    const auto t0 = Clock::now();
+    detail::ParallelFor(static_cast<int>(us.size()), options->fd_threads,
+                        [&](int i) { calls[i] = Compute(us[i].data()); });
+    summary->model_time_s += Seconds(t0, Clock::now());  // wall time, not the sum over threads
+    std::vector<ModelValues> out;
+    out.reserve(us.size());
+    for (std::size_t i = 0; i < us.size(); ++i)
+      out.push_back(Record(us[i].data(), std::move(calls[i]), true));
+    return out;
+  }
+
+  // Values (and, when asked, finite-difference gradients in u) at u.
   const Cached& At(const double* u, bool need_gradient) {
-    const std::size_t n = problem->lower.size(), m = problem->constraints;
+    const std::size_t n = problem->lower.size();
     const bool same = cache.u.size() == n && std::equal(cache.u.begin(), cache.u.end(), u);
     if (!same) {
       cache.u.assign(u, u + n);
       cache.has_gradient = false;
-      cache.values = Evaluate(u, false);
+      cache.values = Evaluate(u);
     }
-    if (need_gradient && !cache.has_gradient) {
-      cache.objective_gradient.assign(n, 0.0);
-      cache.constraint_gradient.assign(m * n, 0.0);
-      std::vector<double> v(u, u + n);
-      for (std::size_t j = 0; j < n; ++j) {
-        // Forward difference, backward at the upper bound (stay in the box).
-        const double h = v[j] + options->fd_step <= 1.0 ? options->fd_step : -options->fd_step;
-        const double keep = v[j];
-        v[j] = keep + h;
-        const ModelValues d = Evaluate(v.data(), true);
-        v[j] = keep;
-        cache.objective_gradient[j] = (d.objective - cache.values.objective) / h;
-        for (std::size_t i = 0; i < m; ++i)
-          cache.constraint_gradient[i * n + j] = (d.constraints[i] - cache.values.constraints[i]) / h;
-      }
-      cache.has_gradient = true;
-    }
+    if (need_gradient && !cache.has_gradient) Differentiate();
     return cache;
+  }
+
+  // Gradients at cache.u from neighbours u ± h e_j: central where both fit
+  // in the box, else one-sided inward; forward (backward at the upper
+  // bound) when asked for.
+  void Differentiate() {
+    const std::size_t n = problem->lower.size(), m = problem->constraints;
+    const double h = options->fd_step;
+    const bool central = options->fd_scheme == FiniteDifference::kCentral;
+    std::vector<std::vector<double>> us;
+    struct Pair {
+      int plus = -1, minus = -1;  // indices into us; −1 = the centre point
+      double step = 0.0;          // u_plus − u_minus
+    };
+    std::vector<Pair> pairs(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const double uj = cache.u[j];
+      const bool up = uj + h <= 1.0, down = uj - h >= 0.0;
+      Pair& p = pairs[j];
+      if (up) {
+        us.push_back(cache.u);
+        us.back()[j] = uj + h;
+        p.plus = static_cast<int>(us.size()) - 1;
+      }
+      if (down && (central || !up)) {
+        us.push_back(cache.u);
+        us.back()[j] = uj - h;
+        p.minus = static_cast<int>(us.size()) - 1;
+      }
+      p.step = (p.plus >= 0 ? h : 0.0) + (p.minus >= 0 ? h : 0.0);
+    }
+    const std::vector<ModelValues> d = EvaluateNeighbours(us);
+    auto at = [&](int k) -> const ModelValues& { return k < 0 ? cache.values : d[k]; };
+    cache.objective_gradient.assign(n, 0.0);
+    cache.constraint_gradient.assign(m * n, 0.0);
+    for (std::size_t j = 0; j < n; ++j) {
+      const ModelValues& a = at(pairs[j].plus);
+      const ModelValues& b = at(pairs[j].minus);
+      cache.objective_gradient[j] = (a.objective - b.objective) / pairs[j].step;
+      for (std::size_t i = 0; i < m; ++i)
+        cache.constraint_gradient[i * n + j] = (a.constraints[i] - b.constraints[i]) / pairs[j].step;
+    }
+    cache.has_gradient = true;
   }
 };
 
@@ -324,6 +404,10 @@ const char* ToString(OptimiserTermination t) {
   return "?";
 }
 
+const char* ToString(FiniteDifference d) {
+  return d == FiniteDifference::kCentral ? "central" : "forward";
+}
+
 bool IsKnownAlgorithm(const std::string& name) {
   return nlopt_algorithm_from_string(name.c_str()) >= 0;
 }
@@ -341,6 +425,8 @@ bool OptimiserOptions::IsValid(std::string* why) const {
     return Reject(why, "local_algorithm = \"" + local_algorithm +
                            "\": must be a local algorithm (LN_… or LD_…)");
   if (max_evaluations < 1) return RejectField(why, "max_evaluations", max_evaluations, "must be >= 1");
+  if (max_total_evaluations < 0)
+    return RejectField(why, "max_total_evaluations", max_total_evaluations, "must be >= 0 (0 = no cap)");
   if (!(max_time_s >= 0.0) || !std::isfinite(max_time_s))
     return RejectField(why, "max_time_s", max_time_s, "must be >= 0 (0 = no limit)");
   if (!(xtol >= 0.0) || !std::isfinite(xtol)) return RejectField(why, "xtol", xtol, "must be >= 0");
@@ -350,6 +436,7 @@ bool OptimiserOptions::IsValid(std::string* why) const {
     return RejectField(why, "constraint_tolerance", constraint_tolerance, "must be >= 0");
   if (starts < 1) return RejectField(why, "starts", starts, "must be >= 1");
   if (!(fd_step > 0.0 && fd_step < 0.5)) return RejectField(why, "fd_step", fd_step, "must be in (0, 0.5)");
+  if (fd_threads < 0) return RejectField(why, "fd_threads", fd_threads, "must be >= 0 (0 = hardware threads)");
   if (!std::isfinite(failure_objective))
     return RejectField(why, "failure_objective", failure_objective, "must be finite");
   return true;
@@ -411,7 +498,9 @@ OptimiserSummary Minimise(const BoxProblem& problem, const OptimiserOptions& opt
   auto add_line = [&message](const std::string& line) {
     message += (message.empty() ? "" : "; ") + line;
   };
-  for (std::size_t s = 0; s < starts.size(); ++s) {
+  // The study-wide cap ends the minimisation, not just the run.
+  auto total_spent = [&] { return ctx.total_cap_reached; };
+  for (std::size_t s = 0; s < starts.size() && !total_spent(); ++s) {
     ctx.start = static_cast<int>(s) + 1;
     std::string line;
     if (IsGlobal(options.algorithm)) {
@@ -420,6 +509,7 @@ OptimiserSummary Minimise(const BoxProblem& problem, const OptimiserOptions& opt
       add_line(line);
       const std::vector<double> polish_from = ctx.run_best_u.empty() ? starts[s] : ctx.run_best_u;
       if (options.max_time_s > 0.0 && Seconds(ctx.started, Clock::now()) >= options.max_time_s) break;
+      if (total_spent()) break;
       ctx.stage = "polish";
       RunOnce(ctx, options.local_algorithm, polish_from, &line);
       add_line(line);

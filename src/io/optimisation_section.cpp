@@ -164,8 +164,9 @@ inverse::DesignStudy ReadOptimisationSection(const ProblemDocument& document) {
   if (!opt.present())
     throw InputError(file, 0, "optimisation",
                      "the problem has no [optimisation] section (docs/formats.md)");
-  opt.CheckKeys({"algorithm", "local_algorithm", "objective", "max_evaluations", "max_time_s", "xtol",
-                 "ftol_rel", "constraint_tolerance", "starts", "seed", "fd_step", "film_aggregate",
+  opt.CheckKeys({"algorithm", "local_algorithm", "objective", "max_evaluations", "max_total_evaluations",
+                 "max_time_s", "xtol", "ftol_rel", "constraint_tolerance", "starts", "seed", "fd_step",
+                 "fd_scheme", "fd_threads", "film_aggregate",
                  "ks_rho", "threads", "variable", "operating_point", "constraint"});
   const toml::table* table = root.get("optimisation")->as_table();
 
@@ -185,6 +186,7 @@ inverse::DesignStudy ReadOptimisationSection(const ProblemDocument& document) {
                                     " is global; the polish needs a local algorithm (LN_… or LD_…)");
   opt.ReadEnum("objective", &study.options.objective);
   opt.ReadInt("max_evaluations", 1, &o.max_evaluations);
+  opt.ReadInt("max_total_evaluations", 0, &o.max_total_evaluations);
   if (auto t = opt.Number("max_time_s", detail::kNonNegative)) o.max_time_s = *t;
   if (auto t = opt.Number("xtol", detail::kNonNegative)) o.xtol = *t;
   if (auto t = opt.Number("ftol_rel", detail::kNonNegative)) o.ftol_rel = *t;
@@ -192,6 +194,8 @@ inverse::DesignStudy ReadOptimisationSection(const ProblemDocument& document) {
   opt.ReadInt("starts", 1, &o.starts);
   if (auto seed = opt.Integer("seed", 0)) o.seed = static_cast<unsigned long>(*seed);
   if (auto t = opt.Number("fd_step", kOpenHalf)) o.fd_step = *t;
+  opt.ReadEnum("fd_scheme", &o.fd_scheme);
+  opt.ReadInt("fd_threads", 0, &o.fd_threads);
   opt.ReadEnum("film_aggregate", &study.options.film_aggregate);
   if (auto t = opt.Number("ks_rho", detail::kPositive)) study.options.ks_rho = *t;
   opt.ReadInt("threads", 0, &study.options.threads);

@@ -135,8 +135,9 @@ TEST(OptimisationSection, OtherRules) {
               "study (points: \"base\")");
   ExpectError(Replace(kBase, "[optimisation]\n", "[optimisation]\nmax_evals = 3\n"),
               "opt.toml:16: optimisation.max_evals: unknown key in [optimisation]; allowed keys are algorithm, "
-              "local_algorithm, objective, max_evaluations, max_time_s, xtol, ftol_rel, constraint_tolerance, "
-              "starts, seed, fd_step, film_aggregate, ks_rho, threads, variable, operating_point, constraint");
+              "local_algorithm, objective, max_evaluations, max_total_evaluations, max_time_s, xtol, "
+              "ftol_rel, constraint_tolerance, starts, seed, fd_step, fd_scheme, fd_threads, "
+              "film_aggregate, ks_rho, threads, variable, operating_point, constraint");
   ExpectError(Replace(kBase, "[optimisation]\n", "[optimisation]\nlocal_algorithm = \"GN_ISRES\"\n"),
               "opt.toml:16: optimisation.local_algorithm: \"GN_ISRES\" is global; the polish needs a local "
               "algorithm (LN_… or LD_…)");

@@ -126,12 +126,86 @@ TEST(Optimiser, StopsAtTheEvaluationLimitWithTheBestPointSoFar) {
 TEST(Optimiser, FiniteDifferenceEvaluationsCountTowardTheLimit) {
   OptimiserOptions o;
   o.algorithm = "LD_SLSQP";
-  o.max_evaluations = 9;
+  o.fd_scheme = FiniteDifference::kForward;
+  o.max_evaluations = 8;
   int neighbours = 0;
   const OptimiserSummary s =
       Minimise(LineProblem(), o, [&neighbours](const EvaluationRecord& r) { neighbours += r.gradient; });
-  EXPECT_EQ(s.evaluations, 9);
-  EXPECT_GE(neighbours, 4);  // 2 per gradient
+  // Point + 2 neighbours per iteration: 3, 6, then the third gradient's
+  // batch would pass 8, so it does not run (a batch runs only when all fit).
+  EXPECT_EQ(s.evaluations, 7) << s.message;
+  EXPECT_EQ(s.termination, OptimiserTermination::kMaxEvaluations) << s.message;
+  EXPECT_EQ(neighbours, 4);  // 2 per gradient
+}
+
+// The neighbours of the first gradient, as (variable offsets from the centre).
+std::vector<std::vector<double>> FirstGradientSteps(const BoxProblem& p, OptimiserOptions o) {
+  o.algorithm = "LD_SLSQP";
+  o.max_evaluations = 5;
+  std::vector<std::vector<double>> steps;
+  std::vector<double> centre;
+  Minimise(p, o, [&](const EvaluationRecord& r) {
+    if (!r.gradient && centre.empty()) centre = r.x;
+    if (!r.gradient || steps.size() >= 4 || centre.empty()) return;
+    steps.push_back({r.x[0] - centre[0], r.x[1] - centre[1]});
+  });
+  return steps;
+}
+
+TEST(Optimiser, CentralDifferencesStepBothWaysExceptAtABound) {
+  BoxProblem p = LineProblem();  // box [−3, 3]², range 6
+  OptimiserOptions o;
+  o.fd_step = 0.01;  // 0.06 in x
+  ASSERT_EQ(o.fd_scheme, FiniteDifference::kCentral);  // the default
+  auto steps = FirstGradientSteps(p, o);
+  ASSERT_EQ(steps.size(), 4u);  // 2n: ±h per variable
+  EXPECT_NEAR(steps[0][0], 0.06, 1e-12);
+  EXPECT_NEAR(steps[1][0], -0.06, 1e-12);
+  EXPECT_NEAR(steps[2][1], 0.06, 1e-12);
+  EXPECT_NEAR(steps[3][1], -0.06, 1e-12);
+  // At the upper bound of x: one-sided inward for x, central for y.
+  p.start = {3.0, 0.0};
+  steps = FirstGradientSteps(p, o);
+  ASSERT_GE(steps.size(), 3u);
+  EXPECT_NEAR(steps[0][0], -0.06, 1e-12);
+  EXPECT_NEAR(steps[1][1], 0.06, 1e-12);
+  EXPECT_NEAR(steps[2][1], -0.06, 1e-12);
+  // Forward: n neighbours.
+  o.fd_scheme = FiniteDifference::kForward;
+  p.start = {-1.0, -2.0};
+  o.max_evaluations = 3;
+  int neighbours = 0;
+  o.algorithm = "LD_SLSQP";
+  Minimise(p, o, [&neighbours](const EvaluationRecord& r) { neighbours += r.gradient; });
+  EXPECT_EQ(neighbours, 2);
+}
+
+TEST(Optimiser, ParallelNeighboursGiveTheSerialResultBitForBit) {
+  OptimiserOptions o;
+  o.algorithm = "LD_SLSQP";
+  o.fd_step = 1e-6;
+  std::vector<std::vector<double>> serial, parallel;
+  const OptimiserSummary a =
+      Minimise(DiscProblem(), o, [&serial](const EvaluationRecord& r) { serial.push_back(r.x); });
+  o.fd_threads = 4;
+  const OptimiserSummary b =
+      Minimise(DiscProblem(), o, [&parallel](const EvaluationRecord& r) { parallel.push_back(r.x); });
+  EXPECT_EQ(serial, parallel);  // recorded in call order, the same points
+  EXPECT_EQ(a.best_x, b.best_x);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  EXPECT_LE(b.model_time_s, b.wall_time_s);  // a batch counts its wall time once
+}
+
+TEST(Optimiser, TheStudyWideCapEndsEveryStart) {
+  OptimiserOptions o;
+  o.starts = 5;
+  o.max_evaluations = 40;
+  o.max_total_evaluations = 50;
+  const OptimiserSummary s = Minimise(DiscProblem(), o);
+  EXPECT_LE(s.evaluations, 50);
+  EXPECT_LT(s.runs, 5) << s.message;  // 5 × 40 would be needed
+  o.max_total_evaluations = 0;  // no cap: every start runs
+  EXPECT_EQ(Minimise(DiscProblem(), o).runs, 5);
 }
 
 TEST(Optimiser, SeededMultiStartIsReproducible) {
@@ -182,6 +256,15 @@ TEST(Optimiser, OptionsNameTheBrokenRule) {
   o.fd_step = 0.0;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_EQ(why, "fd_step = 0: must be in (0, 0.5)");
+  o = OptimiserOptions{};
+  o.fd_threads = -1;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "fd_threads = -1: must be >= 0 (0 = hardware threads)");
+  o = OptimiserOptions{};
+  o.max_total_evaluations = -1;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "max_total_evaluations = -1: must be >= 0 (0 = no cap)");
+  o.fd_step = 0.0;
   EXPECT_THROW(Minimise(LineProblem(), o), std::invalid_argument);
 }
 

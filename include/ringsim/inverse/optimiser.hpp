@@ -11,6 +11,7 @@
 // constraints), never a crash. NLopt works in box-scaled coordinates
 // u = (x − lower)/(upper − lower) ∈ [0, 1]ⁿ so that one tolerance and one
 // finite-difference step fit every variable.
+#include <any>
 #include <functional>
 #include <string>
 #include <vector>
@@ -23,11 +24,23 @@ struct ModelValues {
   std::vector<double> constraints;  ///< g_i; feasible when every g_i ≤ 0
   bool failed = false;              ///< the model could not be evaluated here
   std::string failure;              ///< why (the SolverError message)
+  /// Anything the model wants its observer to see (e.g. the full outputs);
+  /// the wrapper passes it through to the EvaluationRecord untouched.
+  std::any payload;
 };
 
-/// Must be safe to call from one thread at a time (the wrapper never calls
-/// it concurrently); it may parallelise internally.
+/// Called from one thread at a time unless OptimiserOptions::fd_threads
+/// ≠ 1, when the finite-difference neighbours of one gradient are evaluated
+/// concurrently (the model must then be reentrant); it may parallelise
+/// internally.
 using ModelFunction = std::function<ModelValues(const std::vector<double>& x)>;
+
+/// Finite-difference gradients of the gradient-based algorithms, in u.
+enum class FiniteDifference {
+  kForward,  ///< (f(u + h e_j) − f(u))/h: n evaluations, error O(h + noise/h)
+  kCentral,  ///< (f(u + h e_j) − f(u − h e_j))/2h: 2n evaluations, O(h² + noise/h)
+};
+const char* ToString(FiniteDifference d);
 
 struct OptimiserOptions {
   /// NLopt algorithm name ("LN_COBYLA", "LD_SLSQP", "LD_MMA", "GN_ISRES",
@@ -41,6 +54,9 @@ struct OptimiserOptions {
   /// Model evaluations per NLopt run (each start, and each of global and
   /// polish stages), finite-difference evaluations included; ≥ 1.
   int max_evaluations = 200;
+  /// Model evaluations of the whole minimisation (every start and stage
+  /// together); 0 = no cap beyond max_evaluations per run; ≥ 0.
+  int max_total_evaluations = 0;
   /// Wall-time limit of the whole minimisation [s]; 0 = none.
   double max_time_s = 0.0;
   /// Stop when a step changes every u by less than this (u ∈ [0, 1]) [-]; ≥ 0.
@@ -54,18 +70,28 @@ struct OptimiserOptions {
   int starts = 1;
   /// Seed of the Latin hypercube and of NLopt's stochastic algorithms.
   unsigned long seed = 1;
-  /// Forward-difference step in u for gradient algorithms [-]; in (0, 0.5).
-  double fd_step = 1e-3;
+  /// Finite-difference step in u for gradient algorithms [-]; in (0, 0.5).
+  /// A fraction of each variable's range; large enough that the model's
+  /// discretisation noise (≈ 1e-5 of the objective on the ring problem)
+  /// divided by the step stays well below the gradient (docs/theory.md,
+  /// "Gradients").
+  double fd_step = 1e-2;
+  /// Forward or central differences; one-sided (inward) at a bound.
+  FiniteDifference fd_scheme = FiniteDifference::kCentral;
+  /// Threads evaluating the neighbours of one gradient concurrently; 1 =
+  /// serial, 0 = the hardware's thread count; ≥ 0.
+  int fd_threads = 1;
   /// Objective returned for a failed evaluation (constraints get +1) [units of f].
   double failure_objective = 1e3;
 
-  /// Rules: algorithm names NLopt knows; limits ≥ their minimum; fd_step in (0, 0.5).
+  /// Rules: algorithm names NLopt knows; limits ≥ their minimum; fd_step in
+  /// (0, 0.5); fd_threads ≥ 0.
   bool IsValid(std::string* why) const;
 };
 
 enum class OptimiserTermination {
   kConverged,       ///< xtol or ftol reached (NLopt SUCCESS/XTOL/FTOL)
-  kMaxEvaluations,  ///< max_evaluations reached
+  kMaxEvaluations,  ///< max_evaluations (or max_total_evaluations) reached
   kMaxTime,         ///< max_time_s reached
   kRoundoffLimited, ///< NLopt: roundoff errors limited progress (best point kept)
   kForcedStop,      ///< stopped by the caller or by a model failure at every point
@@ -101,7 +127,8 @@ struct OptimiserSummary {
   int failed_evaluations = 0;  ///< model calls that failed (treated as infeasible)
   int runs = 0;                ///< NLopt runs (starts × stages)
   double wall_time_s = 0.0;
-  double model_time_s = 0.0;   ///< wall time inside the model function [s]
+  double model_time_s = 0.0;   ///< wall time inside the model function [s] (a parallel
+                               ///< batch of neighbours counts its wall time once)
   std::vector<double> best_x;  ///< best feasible point; least infeasible if none
   ModelValues best;
   bool best_feasible = false;

@@ -28,5 +28,11 @@ struct EnumNames<inverse::FilmAggregate> {
   static constexpr std::array<EnumEntry<E>, 3> entries{
       {{E::kAuto, "auto"}, {E::kMin, "min"}, {E::kKs, "ks"}}};
 };
+template <>
+struct EnumNames<inverse::FiniteDifference> {
+  using E = inverse::FiniteDifference;
+  static constexpr std::array<EnumEntry<E>, 2> entries{
+      {{E::kForward, "forward"}, {E::kCentral, "central"}}};
+};
 
 }  // namespace ringsim::io
