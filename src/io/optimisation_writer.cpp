@@ -116,7 +116,9 @@ void WriteOptimisationOutputs(const std::string& dir, const inverse::DesignProbl
                               const inverse::DesignResult& result) {
   // Render everything before writing anything (a failure leaves no partial set).
   std::map<std::string, std::string> files;
-  files["optimum.toml"] = problem.DesignDocument(result.optimum.design).text();
+  // Relative CSV paths rebased onto dir: `ringsim simulate DIR/optimum.toml`
+  // reads the same data files from any output folder.
+  files["optimum.toml"] = problem.DesignDocument(result.optimum.design).TextFor(dir);
   files["history.csv"] = HistoryCsv(problem, result);
   files["optimisation.json"] = OptimisationJson(problem, result);
   const auto& points = problem.study().points;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "ringsim/common/input_error.hpp"
@@ -101,6 +102,29 @@ ProblemDocument ProblemDocument::FromText(std::string text, std::string file_lab
 }
 
 cycle::Problem ProblemDocument::Build() const { return ParseProblem(text_, file_label_, base_dir_); }
+
+std::string ProblemDocument::TextFor(const std::string& target_dir) const {
+  // The loader resolved each data file against base_dir (absolute,
+  // normalised in Problem::data_files); only the keys written as relative
+  // paths move, as ToToml's relative_to writes them.
+  const cycle::Problem problem = Build();
+  const cycle::Problem::DataFiles& files = problem.data_files;
+  const std::pair<std::string_view, const std::string*> keys[] = {
+      {"cylinder_pressure.file", &files.cylinder_pressure_trace},
+      {"below_ring.file", &files.below_ring_trace},
+      {"ring.profile.file", &files.profile_table}};
+  const fs::path target = fs::absolute(target_dir.empty() ? "." : target_dir).lexically_normal();
+  const toml::table root = ParseOrThrow(text_, file_label_);
+  ProblemDocument out = *this;
+  for (const auto& [key, absolute] : keys) {
+    const toml::node* node = root.at_path(key).node();
+    const std::optional<std::string> written = node ? node->value<std::string>() : std::nullopt;
+    if (!written || absolute->empty() || fs::path(*written).is_absolute()) continue;
+    const fs::path rel = fs::path(*absolute).lexically_relative(target);
+    out.Splice(key, detail::TomlString(rel.empty() ? *absolute : rel.generic_string()));
+  }
+  return out.text_;
+}
 
 double ProblemDocument::Number(std::string_view path) const {
   const toml::table root = ParseOrThrow(text_, file_label_);

@@ -18,29 +18,8 @@ namespace ringsim::io {
 namespace {
 
 namespace fs = std::filesystem;
+using detail::TomlString;
 using detail::Unit;
-
-std::string TomlString(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
 
 // The shortest decimal that the loader turns back into exactly `si`
 // ("1.7" rather than "1.6999999999999997" for 1.7e-9 1/Pa in 1/GPa), in its

@@ -19,6 +19,8 @@ namespace ringsim::io::detail {
 std::string FormatNumber(double value);
 /// A computed number for messages, 6 significant digits ("44.45", "0.001").
 std::string Pretty(double value);
+/// `s` as a TOML basic string, quoted and escaped ("data/p.csv" → "\"data/p.csv\"").
+std::string TomlString(std::string_view s);
 
 /// A unit conversion to SI: si = file · 10^pow10 + offset.
 struct Unit {

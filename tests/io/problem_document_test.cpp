@@ -5,6 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+
+#include "ringsim/io/atomic_file.hpp"
+#include "ringsim/io/problem_loader.hpp"
 
 #include "io_test_util.hpp"
 
@@ -85,6 +89,43 @@ TEST(ProblemDocument, LiteralOverridesForOperatingPoints) {
   const cycle::Problem p = doc.Build();
   EXPECT_EQ(p.engine.speed_rpm, 2000.0);
   EXPECT_EQ(p.reynolds.method, reynolds::Method::kSor);
+}
+
+TEST(ProblemDocument, TextForRebasesRelativeDataFilesToTheTargetFolder) {
+  namespace fs = std::filesystem;
+  const std::string source = testing::kProblemsDir + "/seed_engine_1500rpm_trace.toml";
+  const ProblemDocument doc = ProblemDocument::Load(source);
+  // Saved beside the original: nothing changes.
+  EXPECT_EQ(doc.TextFor(testing::kProblemsDir), doc.text());
+
+  const fs::path dir = fs::path(::testing::TempDir()) / "ringsim_text_for" / "out" / "opt";
+  fs::create_directories(dir);
+  const std::string text = doc.TextFor(dir.string());
+  const std::string old_line = "file = \"data/seed_1500rpm_pressure.csv\"";
+  ASSERT_NE(doc.text().find(old_line), std::string::npos);
+  EXPECT_EQ(text.find(old_line), std::string::npos) << text;
+  // Only that value moved: the rest of the file is the user's text.
+  const std::size_t at = doc.text().find(old_line);
+  EXPECT_EQ(text.substr(0, at), doc.text().substr(0, at));
+
+  const std::string moved_path = (dir / "optimum.toml").string();
+  WriteFileAtomically(moved_path, text);
+  const cycle::Problem moved = LoadProblem(moved_path);
+  const cycle::Problem original = doc.Build();
+  EXPECT_EQ(moved.data_files.cylinder_pressure_trace, original.data_files.cylinder_pressure_trace);
+  EXPECT_EQ(ToToml(moved, dir.string()), ToToml(original, dir.string()));
+}
+
+TEST(ProblemDocument, TextForKeepsAbsoluteDataFilePaths) {
+  namespace fs = std::filesystem;
+  const std::string csv =
+      fs::absolute(testing::kProblemsDir + "/data/seed_1500rpm_pressure.csv").lexically_normal().string();
+  const std::string text = ProblemDocument::Load(testing::kProblemsDir + "/seed_engine_1500rpm_trace.toml")
+                               .text();
+  const std::string absolute =
+      testing::Replace(text, "\"data/seed_1500rpm_pressure.csv\"", "\"" + csv + "\"");
+  const ProblemDocument doc = ProblemDocument::FromText(absolute, "abs.toml", "");
+  EXPECT_EQ(doc.TextFor(::testing::TempDir()), absolute);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 #pragma once
 // Outputs of `ringsim optimise` (docs/formats.md, "Optimisation outputs"):
 //  - optimum.toml: the user's problem file with the optimum design values
-//    (ProblemDocument edits), ready for `ringsim simulate`;
+//    (ProblemDocument edits; relative data-file paths rebased onto the
+//    output folder, ProblemDocument::TextFor), ready for `ringsim simulate`;
 //  - history.csv: every evaluation (design values, objective, constraints,
 //    feasible);
 //  - optimisation.json: design, baseline, constraints, termination, counts;

@@ -40,6 +40,13 @@ class ProblemDocument {
   /// The problem the text describes now, validated by the loader.
   cycle::Problem Build() const;
 
+  /// The text to save into folder `target_dir` ("" = the current folder):
+  /// every relative data-file path (cylinder_pressure.file, below_ring.file,
+  /// ring.profile.file) is rewritten relative to `target_dir`, so the saved
+  /// file reads the same CSV files as this document; absolute paths and the
+  /// rest of the text are unchanged. What optimum.toml and calibrated.toml hold.
+  std::string TextFor(const std::string& target_dir) const;
+
   const std::string& text() const { return text_; }
   const std::string& file_label() const { return file_label_; }
   const std::string& base_dir() const { return base_dir_; }
