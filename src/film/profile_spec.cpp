@@ -80,6 +80,18 @@ bool ProfileSpec::IsValid(double face_width_m, std::string* why) const {
       }
       return true;
     }
+    case ProfileKind::kBernstein: {
+      if (bernstein_m.size() < 2) {
+        return validation::RejectField(why, "bernstein_m.size()", static_cast<double>(bernstein_m.size()),
+                                       "a Bernstein profile needs at least 2 coefficients (degree >= 1)");
+      }
+      for (std::size_t i = 0; i < bernstein_m.size(); ++i) {
+        if (!std::isfinite(bernstein_m[i])) {
+          return validation::RejectField(why, Indexed("bernstein_m", i), bernstein_m[i], "must be finite");
+        }
+      }
+      return true;
+    }
   }
   return validation::RejectField(why, "kind", static_cast<double>(static_cast<int>(kind)), "unknown profile kind");
 }

@@ -78,6 +78,22 @@ std::pair<std::string, std::string> SplitPath(std::string_view path) {
   return {std::string(path.substr(0, dot)), std::string(path.substr(dot + 1))};
 }
 
+// `path` addresses an array element ("ring.profile.bernstein_um[2]", 0-based,
+// toml++'s path syntax) that `root` does not hold: an InputError naming the
+// array's size. Other paths return.
+void RejectMissingElement(const toml::table& root, std::string_view path, const std::string& file) {
+  if (path.empty() || path.back() != ']') return;
+  const auto open = path.rfind('[');
+  if (open == std::string_view::npos) return;
+  const toml::node* parent = root.at_path(path.substr(0, open)).node();
+  if (parent == nullptr || !parent->is_array()) return;
+  const std::size_t size = parent->as_array()->size();
+  throw InputError(file, static_cast<int>(parent->source().begin.line), std::string(path),
+                   "is not an element of " + std::string(path.substr(0, open)) + ", which has " +
+                       std::to_string(size) + " values (indices 0 to " + std::to_string(size - 1) +
+                       ")");
+}
+
 }  // namespace
 
 ProblemDocument::ProblemDocument(std::string text, std::string file_label, std::string base_dir)
@@ -130,6 +146,7 @@ double ProblemDocument::Number(std::string_view path) const {
   const toml::table root = ParseOrThrow(text_, file_label_);
   const toml::node* node = root.at_path(path).node();
   if (node == nullptr) {
+    RejectMissingElement(root, path, file_label_);
     // Absent from the file: the loader's default, as ToToml writes it.
     const std::string full = ToToml(Build());
     const toml::table defaults = ParseOrThrow(full, file_label_ + " (with defaults)");
@@ -185,6 +202,7 @@ void ProblemDocument::Splice(std::string_view path, const std::string& literal) 
     text_.replace(b, e - b, literal);
     return;
   }
+  RejectMissingElement(root, path, file_label_);  // an array does not grow
   // Absent: add `key = literal` to its section, after the section's header,
   // or append the section when the file has none written out.
   const auto [section, key] = SplitPath(path);

@@ -207,12 +207,14 @@ void ReadRing(const Section& r, cycle::RingSpec* ring) {
 void ReadProfile(const Section& s, double face_width_m, const std::string& base_dir,
                  film::ProfileSpec* profile, std::string* table_file) {
   s.CheckKeys({"type", "crown_height_um", "offset_um", "crown_height_top_um",
-               "crown_height_bottom_um", "file"});
+               "crown_height_bottom_um", "file", "bernstein_um"});
   s.ReadEnum("type", &profile->kind);
   using K = film::ProfileKind;
   const std::string now = Current("type", profile->kind);
   s.OnlyWhen("crown_height_um", profile->kind == K::kParabolic, "type = \"parabolic\"", now);
-  s.OnlyWhen("offset_um", profile->kind != K::kTable, "type = \"parabolic\" or \"asymmetric\"", now);
+  s.OnlyWhen("offset_um", profile->kind == K::kParabolic || profile->kind == K::kAsymmetric,
+             "type = \"parabolic\" or \"asymmetric\"", now);
+  s.OnlyWhen("bernstein_um", profile->kind == K::kBernstein, "type = \"bernstein\"", now);
   s.OnlyWhen("crown_height_top_um", profile->kind == K::kAsymmetric, "type = \"asymmetric\"", now);
   s.OnlyWhen("crown_height_bottom_um", profile->kind == K::kAsymmetric, "type = \"asymmetric\"", now);
   s.OnlyWhen("file", profile->kind == K::kTable, "type = \"table\"", now);
@@ -227,6 +229,12 @@ void ReadProfile(const Section& s, double face_width_m, const std::string& base_
       break;
     case K::kTable:
       ReadProfileTable(s, face_width_m, base_dir, profile, table_file);
+      break;
+    case K::kBernstein:
+      // Any finite coefficients: the profile is shifted to min 0 over the
+      // face (FaceProfile), as a table is; a constant added to all of them
+      // changes nothing.
+      s.RequireSiArray("bernstein_um", detail::kMicro, 2, &profile->bernstein_m);
       break;
   }
   if (s.ReadSi("offset_um", detail::kMicro, detail::kAnyValue, &profile->offset_m) &&

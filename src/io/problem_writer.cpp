@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "ringsim/io/enum_names.hpp"
 #include "ringsim/io/problem_loader.hpp"
@@ -39,6 +40,13 @@ std::string FileNumber(double si, Unit unit) {
   return buf;
 }
 
+// FileNumber kept a TOML float ("10.0", not the integer "10").
+std::string Float(double si, Unit unit) {
+  std::string text = FileNumber(si, unit);
+  if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+  return text;
+}
+
 class Writer {
  public:
   explicit Writer(std::string relative_to) : relative_to_(std::move(relative_to)) {}
@@ -46,10 +54,12 @@ class Writer {
   void Section(std::string_view name) { out_ << "\n[" << name << "]\n"; }
   void Comment(std::string_view text) { out_ << "# " << text << "\n"; }
   // A floating-point value converted from SI to the key's file unit.
-  void Si(std::string_view key, double si, Unit unit) {
-    std::string text = FileNumber(si, unit);
-    if (text.find_first_of(".eEn") == std::string::npos) text += ".0";  // keep it a TOML float
-    out_ << key << " = " << text << "\n";
+  void Si(std::string_view key, double si, Unit unit) { out_ << key << " = " << Float(si, unit) << "\n"; }
+  // An array of floating-point values, each as Si writes one.
+  void SiArray(std::string_view key, const std::vector<double>& si, Unit unit) {
+    out_ << key << " = [";
+    for (std::size_t i = 0; i < si.size(); ++i) out_ << (i ? ", " : "") << Float(si[i], unit);
+    out_ << "]\n";
   }
   void Int(std::string_view key, long long v) { out_ << key << " = " << v << "\n"; }
   void Bool(std::string_view key, bool v) { out_ << key << " = " << (v ? "true" : "false") << "\n"; }
@@ -155,6 +165,9 @@ std::string ToToml(const cycle::Problem& p, const std::string& relative_to) {
       break;
     case film::ProfileKind::kTable:
       w.File("file", p.data_files.profile_table, "face profile table");
+      break;
+    case film::ProfileKind::kBernstein:
+      w.SiArray("bernstein_um", pr.bernstein_m, kMicro);
       break;
   }
 

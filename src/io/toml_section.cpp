@@ -151,7 +151,11 @@ int Section::LineOf(std::string_view key) const {
 
 std::string Section::Written(std::string_view key) const {
   const toml::node* n = Node(key);
-  if (!n) return "";
+  return n ? WrittenNode(*n) : "";
+}
+
+std::string Section::WrittenNode(const toml::node& node) const {
+  const toml::node* n = &node;
   const auto& src = n->source();
   if (src.begin.line == src.end.line && src.begin.line > 0 && src.end.column > src.begin.column) {
     const std::string_view line = LineText(doc_.text, src.begin.line);
@@ -297,6 +301,33 @@ bool Section::ReadSi(std::string_view key, Unit unit, const Range& range, double
 
 void Section::RequireSi(std::string_view key, Unit unit, const Range& range, double* si) const {
   *si = ToSi(Written(key), RequireNumber(key, range), unit);
+}
+
+void Section::RequireSiArray(std::string_view key, Unit unit, std::size_t min_size,
+                             std::vector<double>* si) const {
+  const toml::node* n = Node(key);
+  if (!n) Fail(key, MissingReason());
+  const toml::array* a = n->as_array();
+  if (!a) WrongType(key, "an array of numbers");
+  if (a->size() < min_size)
+    Fail(key, Written(key) + " has " + std::to_string(a->size()) + " values; at least " +
+                  std::to_string(min_size) + " are needed");
+  si->clear();
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = (*a)[i];
+    // Elements are named as ProblemDocument paths address them (0-based).
+    const std::string element = Path(key) + "[" + std::to_string(i) + "]";
+    const int line = static_cast<int>(e.source().begin.line);
+    double v = 0.0;
+    if (const auto* integer = e.as_integer())
+      v = static_cast<double>(integer->get());
+    else if (const auto* f = e.as_floating_point())
+      v = f->get();
+    else
+      throw InputError(doc_.file, line, element, std::string("expected a number, got ") + TypeName(e.type()));
+    if (!std::isfinite(v)) throw InputError(doc_.file, line, element, WrittenNode(e) + " must be finite");
+    si->push_back(ToSi(WrittenNode(e), v, unit));
+  }
 }
 
 bool Section::ReadInt(std::string_view key, std::int64_t min, int* out) const {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "ringsim/common/input_error.hpp"
 #include "ringsim/io/enum_names.hpp"
@@ -114,6 +115,10 @@ class Section {
   /// Returns whether the key was present.
   bool ReadSi(std::string_view key, Unit unit, const Range& range, double* si) const;
   void RequireSi(std::string_view key, Unit unit, const Range& range, double* si) const;
+  /// A required array of at least `min_size` finite numbers, each → SI;
+  /// an element's error names it as `section.key[i]` (0-based) at its line.
+  void RequireSiArray(std::string_view key, Unit unit, std::size_t min_size,
+                      std::vector<double>* si) const;
   bool ReadInt(std::string_view key, std::int64_t min, int* out) const;
   bool ReadBool(std::string_view key, bool* out) const;
   template <class E>
@@ -127,6 +132,7 @@ class Section {
 
  private:
   const toml::node* Node(std::string_view key) const;
+  std::string WrittenNode(const toml::node& node) const;
   std::string MissingReason() const;
   [[noreturn]] void WrongType(std::string_view key, const char* expected) const;
 

@@ -1,6 +1,7 @@
 // Face profiles s(x) and twist (SPEC §3).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -99,6 +100,54 @@ TEST(FaceProfile, TableMeasuredFromItsMinimum) {
   EXPECT_REL_NEAR(p.Height_m(0.6e-3), 5e-6, 1e-12);
 }
 
+// δ((x − x_o)/(b/2))² in ξ = (x + b/2)/b is δ(2ξ − 1 − e)², e = 2x_o/b, whose
+// Bernstein coefficients of degree 2 are δ((1 + e)², e² − 1, (1 − e)²).
+ProfileSpec BernsteinParabola(double delta, double offset) {
+  const double e = 2.0 * offset / kB;
+  ProfileSpec s;
+  s.kind = ProfileKind::kBernstein;
+  s.bernstein_m = {delta * (1 + e) * (1 + e), delta * (e * e - 1), delta * (1 - e) * (1 - e)};
+  return s;
+}
+
+TEST(FaceProfile, BernsteinOfDegreeTwoIsTheParabolicProfile) {
+  for (double offset : {0.0, 0.15e-3, -0.4e-3}) {
+    ProfileSpec parabolic;
+    parabolic.crown_height_m = 10e-6;
+    parabolic.offset_m = offset;
+    const FaceProfile a(parabolic, kB);
+    const FaceProfile b(BernsteinParabola(10e-6, offset), kB);
+    for (double x = -0.6e-3; x <= 0.6e-3 + 1e-12; x += 0.025e-3)
+      EXPECT_NEAR(b.Height_m(x), a.Height_m(x), 1e-18) << "x = " << x << ", x_o = " << offset;
+  }
+  // Offset 0: (δ, −δ, δ), the example of docs/formats.md.
+  ProfileSpec s;
+  s.kind = ProfileKind::kBernstein;
+  s.bernstein_m = {10e-6, -10e-6, 10e-6};
+  const FaceProfile p(s, kB);
+  EXPECT_EQ(p.Height_m(0.0), 0.0);
+  EXPECT_REL_NEAR(p.Height_m(0.6e-3), 10e-6, 1e-14);
+  EXPECT_REL_NEAR(p.Height_m(-0.3e-3), 2.5e-6, 1e-12);
+}
+
+TEST(FaceProfile, BernsteinMeasuredFromItsMinimum) {
+  // Adding a constant to every coefficient changes nothing (Σ B_k = 1);
+  // an interior minimum of a cubic is found, not just the smallest coefficient.
+  ProfileSpec raised = BernsteinParabola(8e-6, 0.1e-3);
+  for (double& c : raised.bernstein_m) c += 3e-6;
+  const FaceProfile a(BernsteinParabola(8e-6, 0.1e-3), kB), b(raised, kB);
+  for (double x = -0.6e-3; x <= 0.6e-3 + 1e-12; x += 0.05e-3) EXPECT_NEAR(b.Height_m(x), a.Height_m(x), 1e-18);
+  ProfileSpec cubic;
+  cubic.kind = ProfileKind::kBernstein;
+  cubic.bernstein_m = {12e-6, -4e-6, 1e-6, 6e-6};
+  const FaceProfile c(cubic, kB);
+  double lowest = 1.0;
+  for (int i = 0; i <= 12000; ++i) lowest = std::min(lowest, c.Height_m(-0.6e-3 + kB * i / 12000.0));
+  EXPECT_GE(lowest, -1e-18);
+  EXPECT_LT(lowest, 1e-12);  // the minimum is 0 up to the grid's resolution (sub-pm)
+  EXPECT_NEAR(c.Height_m(-0.6e-3) - c.Height_m(0.6e-3), 6e-6, 1e-17);  // edges keep their difference
+}
+
 TEST(FaceProfile, TwistTiltsTheFace) {
   ProfileSpec s;
   s.crown_height_m = 10e-6;
@@ -133,6 +182,21 @@ void ExpectInvalid(const ProfileSpec& s, const std::string& field_value, const s
 TEST(ProfileSpec, DefaultsValid) {
   std::string why;
   EXPECT_TRUE(ProfileSpec{}.IsValid(kB, &why)) << why;
+}
+
+TEST(ProfileSpec, BernsteinNeedsTwoFiniteCoefficients) {
+  ProfileSpec s;
+  s.kind = ProfileKind::kBernstein;
+  s.bernstein_m = {1e-6};
+  std::string why;
+  EXPECT_FALSE(s.IsValid(kB, &why));
+  EXPECT_NE(why.find("bernstein_m.size() = 1"), std::string::npos) << why;
+  EXPECT_NE(why.find("at least 2 coefficients"), std::string::npos) << why;
+  s.bernstein_m = {1e-6, std::nan(""), 2e-6};
+  EXPECT_FALSE(s.IsValid(kB, &why));
+  EXPECT_NE(why.find("bernstein_m[1]"), std::string::npos) << why;
+  s.bernstein_m = {1e-6, -5e-6, 2e-6};  // negative coefficients are fine
+  EXPECT_TRUE(s.IsValid(kB, &why)) << why;
 }
 
 TEST(ProfileSpec, MessagesNameFieldValueAndRule) {

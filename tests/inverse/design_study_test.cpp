@@ -99,6 +99,46 @@ TEST(DesignStudy, KsAggregateBoundsTheWorstFilmMarginFromAbove) {
   EXPECT_DOUBLE_EQ(e.constraint_values[0], e.points[0].h_min_um);
 }
 
+// The two-variable problem with its barrel written as Bernstein coefficients
+// (δ, −δ, δ) and the edge heights c_0, c_2 as the design variables.
+std::string BernsteinStudy() {
+  std::string text = WithSection("type = \"parabolic\"\ncrown_height_um = 10.0\noffset_um = 0.0\n",
+                                 "type = \"bernstein\"\nbernstein_um = [10.0, -10.0, 10.0]\n");
+  const std::string variables =
+      "[[optimisation.variable]]\npath = \"ring.profile.crown_height_um\"\nlower = 2.0\nupper = 30.0\n";
+  text.replace(text.find(variables), variables.size(),
+               "[[optimisation.variable]]\npath = \"ring.profile.bernstein_um[0]\"\nlower = 2.0\nupper = 30.0\n\n"
+               "[[optimisation.variable]]\npath = \"ring.profile.bernstein_um[2]\"\nlower = 2.0\nupper = 30.0\n");
+  const std::string tension =
+      "[[optimisation.variable]]\npath = \"ring.tangential_tension_N\"\nlower = 6.0\nupper = 20.0\n";
+  text.erase(text.find(tension), tension.size());
+  return text.replace(text.find("max_evaluations = 80"), 20, "max_evaluations = 30");
+}
+
+TEST(DesignStudy, BernsteinCoefficientsAreDesignVariables) {
+  const DesignProblem bernstein = Load(FromText(BernsteinStudy()));
+  ASSERT_EQ(bernstein.parameters().size(), 2u);
+  EXPECT_EQ(bernstein.parameters()[0].path, "ring.profile.bernstein_um[0]");
+  // The degree-2 coefficients (δ, −δ, δ) are the parabolic barrel: same cycle.
+  const DesignProblem parabolic = Load(io::ProblemDocument::Load(kTwoVariable));
+  const DesignEvaluation a = parabolic.Evaluate(parabolic.parameters().initial_values());
+  const DesignEvaluation b = bernstein.Evaluate(bernstein.parameters().initial_values());
+  EXPECT_NEAR(b.objective, a.objective, 1e-9 * a.objective);
+  EXPECT_NEAR(b.points[0].h_min_um, a.points[0].h_min_um, 1e-9);
+
+  const DesignResult r = RunDesignStudy(bernstein);
+  ASSERT_TRUE(r.optimum.feasible) << r.summary.message;
+  EXPECT_LT(r.optimum.objective, r.baseline.objective);
+  EXPECT_LE(r.summary.evaluations, 30);
+  // optimum.toml holds the coefficients in the array, the inner one untouched.
+  const io::ProblemDocument optimum = bernstein.DesignDocument(r.optimum.design);
+  const auto& c = optimum.Build().ring.profile.bernstein_m;
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_DOUBLE_EQ(c[0], r.optimum.design[0] * 1e-6);
+  EXPECT_EQ(c[1], -10e-6);
+  EXPECT_DOUBLE_EQ(c[2], r.optimum.design[1] * 1e-6);
+}
+
 TEST(DesignStudy, GradientAlgorithmsUseTheKsAggregateByDefault) {
   const DesignProblem slsqp = Load(FromText(WithSection("\"LN_COBYLA\"", "\"LD_SLSQP\"")));
   EXPECT_TRUE(slsqp.uses_ks());

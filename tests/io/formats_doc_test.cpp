@@ -81,6 +81,7 @@ TEST(FormatsDoc, WrittenKeysAreDocumentedWithTheirDefaults) {
       Replace(kMinimal, "crown_height_um = 10\n",
               "type = \"asymmetric\"\ncrown_height_top_um = 12\ncrown_height_bottom_um = 6\n"),
       Replace(kMinimal, "crown_height_um = 10\n", "type = \"table\"\nfile = \"profile_table.csv\"\n"),
+      Replace(kMinimal, "crown_height_um = 10\n", "type = \"bernstein\"\nbernstein_um = [10, -10, 10]\n"),
   };
   int compared = 0;
   for (const auto& text : variants) {

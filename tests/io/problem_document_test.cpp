@@ -91,6 +91,25 @@ TEST(ProblemDocument, LiteralOverridesForOperatingPoints) {
   EXPECT_EQ(p.reynolds.method, reynolds::Method::kSor);
 }
 
+TEST(ProblemDocument, AnArrayElementIsANumberKey) {
+  const std::string text = testing::Replace(kMinimal, "crown_height_um = 10\n",
+                                            "type = \"bernstein\"\nbernstein_um = [10, -10, 10]  # c\n");
+  ProblemDocument doc = ProblemDocument::FromText(text, "b.toml", "");
+  EXPECT_EQ(doc.Number("ring.profile.bernstein_um[0]"), 10.0);
+  EXPECT_EQ(doc.Number("ring.profile.bernstein_um[1]"), -10.0);
+  EXPECT_FALSE(doc.IsInteger("ring.profile.bernstein_um[2]"));
+  doc.SetNumber("ring.profile.bernstein_um[1]", -7.5);
+  EXPECT_EQ(doc.text(), testing::Replace(text, "[10, -10, 10]", "[10, -7.5, 10]"));
+  EXPECT_EQ(doc.Build().ring.profile.bernstein_m[1], -7.5e-6);
+  ExpectInputError([&] { (void)doc.Number("ring.profile.bernstein_um[3]"); }, 12,
+                   {"ring.profile.bernstein_um[3]", "is not an element of ring.profile.bernstein_um",
+                    "has 3 values (indices 0 to 2)"});
+  ExpectInputError([&] { doc.SetLiteral("ring.profile.bernstein_um[3]", "1"); }, 12,
+                   {"ring.profile.bernstein_um[3]", "has 3 values"});
+  ExpectInputError([&] { doc.SetNumber("ring.profile.bernstein_um", 1.0); }, -1,
+                   {"ring.profile.bernstein_um", "is not a number"});
+}
+
 TEST(ProblemDocument, TextForRebasesRelativeDataFilesToTheTargetFolder) {
   namespace fs = std::filesystem;
   const std::string source = testing::kProblemsDir + "/seed_engine_1500rpm_trace.toml";

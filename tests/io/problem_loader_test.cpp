@@ -218,6 +218,32 @@ TEST(ProblemLoader, NameKeyOverridesTheStem) {
   EXPECT_EQ(Parse(Replace(kMinimal, "format = 1\n", "format = 1\nname = \"my ring\"\n")).name, "my ring");
 }
 
+TEST(ProblemLoader, BernsteinProfile) {
+  const cycle::Problem p = Parse(Replace(kMinimal, "crown_height_um = 10\n",
+                                         "type = \"bernstein\"\nbernstein_um = [10, -10, 10.5]\n"));
+  EXPECT_EQ(p.ring.profile.kind, film::ProfileKind::kBernstein);
+  ASSERT_EQ(p.ring.profile.bernstein_m.size(), 3u);
+  EXPECT_EQ(p.ring.profile.bernstein_m[1], -10e-6);
+  EXPECT_EQ(p.ring.profile.bernstein_m[2], 10.5e-6);
+}
+
+TEST(ProblemLoader, BernsteinProfileErrors) {
+  auto with = [](const std::string& lines) {
+    return Replace(kMinimal, "crown_height_um = 10\n", "type = \"bernstein\"\n" + lines);
+  };
+  testing::ExpectInputError([&] { Parse(with("")); }, -1, {"ring.profile.bernstein_um", "missing required key"});
+  testing::ExpectInputError([&] { Parse(with("bernstein_um = [3]\n")); }, 12,
+                   {"test.toml:12", "ring.profile.bernstein_um", "has 1 values; at least 2 are needed"});
+  testing::ExpectInputError([&] { Parse(with("bernstein_um = [3, \"x\"]\n")); }, 12,
+                   {"ring.profile.bernstein_um[1]", "expected a number, got a string"});
+  testing::ExpectInputError([&] { Parse(with("bernstein_um = 3\n")); }, 12,
+                   {"ring.profile.bernstein_um", "expected an array of numbers"});
+  testing::ExpectInputError([&] { Parse(with("bernstein_um = [1, 2]\noffset_um = 5\n")); }, 13,
+                   {"ring.profile.offset_um", "type = \"parabolic\" or \"asymmetric\""});
+  testing::ExpectInputError([&] { Parse(Replace(kMinimal, "crown_height_um = 10\n", "bernstein_um = [1, 2]\n")); },
+                   11, {"ring.profile.bernstein_um", "type = \"bernstein\""});
+}
+
 TEST(ProblemLoader, AsymmetricAndTableProfiles) {
   const cycle::Problem a = Parse(Replace(kMinimal, "crown_height_um = 10\n",
                                          "type = \"asymmetric\"\ncrown_height_top_um = 12\n"

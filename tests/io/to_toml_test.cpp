@@ -70,6 +70,7 @@ void ExpectSameProblem(const cycle::Problem& a, const cycle::Problem& b) {
   EXPECT_REL_NEAR(pb.crown_height_bottom_m, pa.crown_height_bottom_m, kRel);
   EXPECT_EQ(pa.table_x_m, pb.table_x_m);
   EXPECT_EQ(pa.table_s_m, pb.table_s_m);
+  EXPECT_EQ(pa.bernstein_m, pb.bernstein_m);
 
   EXPECT_REL_NEAR(b.liner.temperature_tdc_K, a.liner.temperature_tdc_K, kRel);
   EXPECT_REL_NEAR(b.liner.temperature_bdc_K, a.liner.temperature_bdc_K, kRel);
@@ -167,6 +168,18 @@ TEST(ToToml, VariantsReachEveryWriterBranch) {
            "[below_ring]\nmodel = \"trace\"\nfile = \"trace_kpa.csv\"\n";
   const cycle::Problem t = ParseProblem(table, "table.toml", kDataDir);
   ExpectSameProblem(t, ParseProblem(ToToml(t), "w.toml", ""));
+}
+
+TEST(ToToml, BernsteinCoefficientsRoundTripBitForBit) {
+  const std::string text = Replace(kMinimal, "crown_height_um = 10\n",
+                                   "type = \"bernstein\"\nbernstein_um = [12.3, -4, 0.1, 7.77e-1]\n");
+  const cycle::Problem a = ParseProblem(text, "b.toml", "");
+  const std::string written = ToToml(a);
+  EXPECT_NE(written.find("bernstein_um = [12.3, -4.0, 0.1, 0.777]\n"), std::string::npos) << written;
+  const cycle::Problem b = ParseProblem(written, "w.toml", "");
+  ExpectSameProblem(a, b);
+  ASSERT_EQ(b.ring.profile.bernstein_m.size(), 4u);
+  EXPECT_EQ(b.ring.profile.bernstein_m[0], 12.3e-6);  // the decimal, not 12.3 × 1e-6
 }
 
 TEST(ToToml, DataPathsRelativeToTheOutputFolder) {

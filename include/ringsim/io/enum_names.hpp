@@ -45,8 +45,10 @@ struct EnumNames<engine::BelowRingModel> {
 template <>
 struct EnumNames<film::ProfileKind> {
   using E = film::ProfileKind;
-  static constexpr std::array<EnumEntry<E>, 3> entries{
-      {{E::kParabolic, "parabolic"}, {E::kAsymmetric, "asymmetric"}, {E::kTable, "table"}}};
+  static constexpr std::array<EnumEntry<E>, 4> entries{{{E::kParabolic, "parabolic"},
+                                                        {E::kAsymmetric, "asymmetric"},
+                                                        {E::kTable, "table"},
+                                                        {E::kBernstein, "bernstein"}}};
 };
 template <>
 struct EnumNames<ContactModel> {

@@ -7,7 +7,8 @@
 //  - a value that breaks a rule is reported by the loader at the line where
 //    it now stands, with the value as it was set.
 // Values are in file units (the unit in the key name): `ring.face_width_mm`
-// is set in mm.
+// is set in mm. A path may address one element of an array of numbers,
+// 0-based: `ring.profile.bernstein_um[2]` is the coefficient c_2.
 #include <memory>
 #include <string>
 #include <string_view>
