@@ -99,6 +99,23 @@ TEST(DesignStudy, KsAggregateBoundsTheWorstFilmMarginFromAbove) {
   EXPECT_DOUBLE_EQ(e.constraint_values[0], e.points[0].h_min_um);
 }
 
+TEST(DesignStudy, GradientAlgorithmsReachTheCobylaOptimum) {
+  // Central differences (the default) carry SLSQP and MMA across the ridges
+  // of min h_m (docs/theory.md, "Gradients") to COBYLA's optimum.
+  const DesignResult cobyla = RunDesignStudy(Load(io::ProblemDocument::Load(kTwoVariable)));
+  ASSERT_TRUE(cobyla.optimum.feasible);
+  for (const char* algorithm : {"LD_SLSQP", "LD_MMA"}) {
+    const DesignProblem problem =
+        Load(FromText(WithSection("algorithm = \"LN_COBYLA\"", std::string("algorithm = \"") + algorithm + "\"")));
+    ASSERT_TRUE(problem.uses_ks());
+    const DesignResult r = RunDesignStudy(problem);
+    ASSERT_TRUE(r.optimum.feasible) << algorithm << ": " << r.summary.message;
+    EXPECT_LE(r.optimum.objective, 1.01 * cobyla.optimum.objective)
+        << algorithm << ": " << r.optimum.objective << " W after " << r.summary.evaluations
+        << " evaluations, COBYLA " << cobyla.optimum.objective << " W";
+  }
+}
+
 // The two-variable problem with its barrel written as Bernstein coefficients
 // (δ, −δ, δ) and the edge heights c_0, c_2 as the design variables.
 std::string BernsteinStudy() {
