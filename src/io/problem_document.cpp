@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "ringsim/common/input_error.hpp"
@@ -77,6 +78,22 @@ std::pair<std::string, std::string> SplitPath(std::string_view path) {
   return {std::string(path.substr(0, dot)), std::string(path.substr(dot + 1))};
 }
 
+// `path` addresses an array element ("ring.profile.bernstein_um[2]", 0-based,
+// toml++'s path syntax) that `root` does not hold: an InputError naming the
+// array's size. Other paths return.
+void RejectMissingElement(const toml::table& root, std::string_view path, const std::string& file) {
+  if (path.empty() || path.back() != ']') return;
+  const auto open = path.rfind('[');
+  if (open == std::string_view::npos) return;
+  const toml::node* parent = root.at_path(path.substr(0, open)).node();
+  if (parent == nullptr || !parent->is_array()) return;
+  const std::size_t size = parent->as_array()->size();
+  throw InputError(file, static_cast<int>(parent->source().begin.line), std::string(path),
+                   "is not an element of " + std::string(path.substr(0, open)) + ", which has " +
+                       std::to_string(size) + " values (indices 0 to " + std::to_string(size - 1) +
+                       ")");
+}
+
 }  // namespace
 
 ProblemDocument::ProblemDocument(std::string text, std::string file_label, std::string base_dir)
@@ -102,10 +119,34 @@ ProblemDocument ProblemDocument::FromText(std::string text, std::string file_lab
 
 cycle::Problem ProblemDocument::Build() const { return ParseProblem(text_, file_label_, base_dir_); }
 
+std::string ProblemDocument::TextFor(const std::string& target_dir) const {
+  // The loader resolved each data file against base_dir (absolute,
+  // normalised in Problem::data_files); only the keys written as relative
+  // paths move, as ToToml's relative_to writes them.
+  const cycle::Problem problem = Build();
+  const cycle::Problem::DataFiles& files = problem.data_files;
+  const std::pair<std::string_view, const std::string*> keys[] = {
+      {"cylinder_pressure.file", &files.cylinder_pressure_trace},
+      {"below_ring.file", &files.below_ring_trace},
+      {"ring.profile.file", &files.profile_table}};
+  const fs::path target = fs::absolute(target_dir.empty() ? "." : target_dir).lexically_normal();
+  const toml::table root = ParseOrThrow(text_, file_label_);
+  ProblemDocument out = *this;
+  for (const auto& [key, absolute] : keys) {
+    const toml::node* node = root.at_path(key).node();
+    const std::optional<std::string> written = node ? node->value<std::string>() : std::nullopt;
+    if (!written || absolute->empty() || fs::path(*written).is_absolute()) continue;
+    const fs::path rel = fs::path(*absolute).lexically_relative(target);
+    out.Splice(key, detail::TomlString(rel.empty() ? *absolute : rel.generic_string()));
+  }
+  return out.text_;
+}
+
 double ProblemDocument::Number(std::string_view path) const {
   const toml::table root = ParseOrThrow(text_, file_label_);
   const toml::node* node = root.at_path(path).node();
   if (node == nullptr) {
+    RejectMissingElement(root, path, file_label_);
     // Absent from the file: the loader's default, as ToToml writes it.
     const std::string full = ToToml(Build());
     const toml::table defaults = ParseOrThrow(full, file_label_ + " (with defaults)");
@@ -165,6 +206,7 @@ void ProblemDocument::Splice(std::string_view path, const std::string& literal) 
     text_.replace(b, e - b, literal);
     return;
   }
+  RejectMissingElement(root, path, file_label_);  // an array does not grow
   // Absent: add `key = literal` to its section, after the section's header,
   // or append the section when the file has none written out.
   const auto [section, key] = SplitPath(path);

@@ -7,7 +7,8 @@
 //  - a value that breaks a rule is reported by the loader at the line where
 //    it now stands, with the value as it was set.
 // Values are in file units (the unit in the key name): `ring.face_width_mm`
-// is set in mm.
+// is set in mm. A path may address one element of an array of numbers,
+// 0-based: `ring.profile.bernstein_um[2]` is the coefficient c_2.
 #include <memory>
 #include <string>
 #include <string_view>
@@ -42,6 +43,13 @@ class ProblemDocument {
 
   /// Whether the text writes `path` (a key or a section, e.g. "calibration").
   bool Has(std::string_view path) const;
+
+  /// The text to save into folder `target_dir` ("" = the current folder):
+  /// every relative data-file path (cylinder_pressure.file, below_ring.file,
+  /// ring.profile.file) is rewritten relative to `target_dir`, so the saved
+  /// file reads the same CSV files as this document; absolute paths and the
+  /// rest of the text are unchanged. What optimum.toml and calibrated.toml hold.
+  std::string TextFor(const std::string& target_dir) const;
 
   const std::string& text() const { return text_; }
   const std::string& file_label() const { return file_label_; }
