@@ -101,7 +101,9 @@ void WriteCalibrationOutputs(const std::string& dir, const ProblemDocument& docu
   std::map<std::string, std::string> files;
   files[dir + "/calibration.json"] = CalibrationJson(setup, result);
   for (const auto& fit : result.fits) files[dir + "/fit_" + PointFileStem(fit.name) + ".csv"] = FitCsv(fit);
-  files[dir + "/calibrated.toml"] = setup.parameters.Apply(document, result.fitted_values).text();
+  // Relative data and measurement paths rewritten for DIR (TextFor), so the
+  // file runs from there as it did from its own folder.
+  files[dir + "/calibrated.toml"] = setup.parameters.Apply(document, result.fitted_values).TextFor(dir);
   for (const auto& [path, contents] : files) WriteFileAtomically(path, contents);
 }
 

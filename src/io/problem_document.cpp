@@ -139,6 +139,18 @@ std::string ProblemDocument::TextFor(const std::string& target_dir) const {
     const fs::path rel = fs::path(*absolute).lexically_relative(target);
     out.Splice(key, detail::TomlString(rel.empty() ? *absolute : rel.generic_string()));
   }
+  // The files a [calibration] names (measured traces, operating-point
+  // problems), relative to this document's folder like the data files.
+  if (const toml::array* traces = root.at_path("calibration.trace").as_array()) {
+    for (std::size_t i = 0; i < traces->size(); ++i)
+      for (const char* key : {"file", "problem"}) {
+        const std::string path = "calibration.trace[" + std::to_string(i) + "]." + key;
+        const std::optional<std::string> written = root.at_path(path).value<std::string>();
+        if (!written || fs::path(*written).is_absolute()) continue;
+        const fs::path absolute = fs::absolute(fs::path(base_dir_) / *written).lexically_normal();
+        out.Splice(path, detail::TomlString(absolute.lexically_relative(target).generic_string()));
+      }
+  }
   return out.text_;
 }
 

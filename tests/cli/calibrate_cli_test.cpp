@@ -49,6 +49,10 @@ TEST(CliCalibrate, JsonHasTheDocumentedKeysAndEveryFileIsWritten) {
   const auto sim = RunCli("simulate " + (dir / "calibrated.toml").string() + " -o " + (dir / "sim").string() +
                           " --quiet");
   EXPECT_EQ(sim.code, 0) << sim.out;
+  // Its [calibration] still finds the measurement from the new folder.
+  const auto check = RunCli("check " + (dir / "calibrated.toml").string(), true);
+  EXPECT_EQ(check.code, 0) << check.out;
+  EXPECT_NE(check.out.find("[calibration]: 1 parameters, 1 traces"), std::string::npos) << check.out;
 }
 
 TEST(CliCalibrate, TheIterationLogGoesToStderrUnlessQuiet) {

@@ -46,7 +46,8 @@ class ProblemDocument {
 
   /// The text to save into folder `target_dir` ("" = the current folder):
   /// every relative data-file path (cylinder_pressure.file, below_ring.file,
-  /// ring.profile.file) is rewritten relative to `target_dir`, so the saved
+  /// ring.profile.file, and calibration.trace[i].file / .problem) is
+  /// rewritten relative to `target_dir`, so the saved
   /// file reads the same CSV files as this document; absolute paths and the
   /// rest of the text are unchanged. What optimum.toml and calibrated.toml hold.
   std::string TextFor(const std::string& target_dir) const;
