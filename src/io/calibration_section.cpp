@@ -31,27 +31,7 @@ inverse::FreeParameter ReadParameter(const Section& s, const ProblemDocument& do
   s.CheckKeys({"path", "initial", "lower", "upper", "log_scale", "prior_mean", "prior_sigma"});
   inverse::FreeParameter p;
   p.path = detail::ReadParameterPath(s, document, "calibrated");
-  if (auto v = s.Number("lower")) p.lower = *v;
-  if (auto v = s.Number("upper")) p.upper = *v;
-  if (!(p.lower < p.upper))
-    s.Fail("lower", s.Written("lower") + " must be below upper = " + s.Written("upper"));
-  const double current = document.Number(p.path);
-  if (auto v = s.Number("initial")) {
-    if (!(*v >= p.lower && *v <= p.upper))
-      s.Fail("initial", s.Written("initial") + " is outside the bounds [" + detail::FormatNumber(p.lower) +
-                            ", " + detail::FormatNumber(p.upper) + "]");
-    p.initial = *v;
-  } else if (!(current >= p.lower && current <= p.upper)) {
-    s.Fail("path", "the problem's value of " + p.path + ", " + detail::FormatNumber(current) +
-                       ", is outside the bounds [" + detail::FormatNumber(p.lower) + ", " +
-                       detail::FormatNumber(p.upper) + "]; give initial = …");
-  }
-  s.ReadBool("log_scale", &p.log_scale);
-  const double start = std::isnan(p.initial) ? current : p.initial;
-  if (p.log_scale && (p.lower < 0.0 || !(start > 0.0)))
-    s.Fail("log_scale", "needs positive values (lower ≥ 0 and a positive start), but the parameter "
-                        "starts at " + detail::FormatNumber(start) +
-                        (p.lower < 0.0 ? " with lower = " + s.Written("lower") : std::string()));
+  detail::ReadBoundsAndStart(s, document, false, &p);
   const auto mean = s.Number("prior_mean");
   const auto sigma = s.Number("prior_sigma", detail::kPositive);
   if (mean.has_value() != sigma.has_value())

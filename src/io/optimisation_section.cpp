@@ -8,7 +8,7 @@
 
 #include "ringsim/common/input_error.hpp"
 #include "ringsim/io/design_enum_names.hpp"
-#include "toml_section.hpp"
+#include "study_section.hpp"
 
 namespace ringsim::io {
 namespace {
@@ -19,68 +19,17 @@ using detail::Section;
 
 constexpr Range kOpenHalf{0.0, 0.5, true, true};  // (0, 0.5)
 
-struct Entry {
-  Section section;
-  const toml::table* table;
-};
-
-// The tables of an array of tables `[[optimisation.<key>]]`, each as a
-// Section named "optimisation.<key>[i]" (1-based) at its header line.
-std::vector<Entry> Entries(const Document& doc, const Section& opt, const toml::table* table,
-                           std::string_view key) {
-  std::vector<Entry> out;
-  const toml::node* node = table ? table->get(key) : nullptr;
-  if (!node) return out;
-  const toml::array* array = node->as_array();
-  if (!array) opt.Fail(key, "expected an array of tables ([[" + opt.Path(key) + "]] blocks)");
-  for (std::size_t i = 0; i < array->size(); ++i) {
-    const toml::node& e = (*array)[i];
-    const std::string name = opt.Path(key) + "[" + std::to_string(i + 1) + "]";
-    if (!e.is_table())
-      throw InputError(doc.file, static_cast<int>(e.source().begin.line), name,
-                       "expected a table ([[" + opt.Path(key) + "]] block)");
-    out.push_back(Entry{Section(doc, e.as_table(), name, static_cast<int>(e.source().begin.line)),
-                        e.as_table()});
-  }
-  return out;
-}
+using Entry = detail::TableEntry;
 
 inverse::FreeParameter ReadVariable(const Section& v, const ProblemDocument& document) {
   v.CheckKeys({"path", "lower", "upper", "initial", "log_scale"});
   inverse::FreeParameter p;
-  p.path = v.RequireString("path");
-  bool integer = false;
-  try {
-    (void)document.Number(p.path);
-    integer = document.IsInteger(p.path);
-  } catch (const InputError& e) {
-    v.Fail("path", "\"" + p.path + "\" " + e.reason());
-  }
-  if (integer)
-    v.Fail("path", "\"" + p.path + "\" is an integer key; only real-valued keys can be design variables");
-  p.lower = v.RequireNumber("lower");
-  p.upper = v.RequireNumber("upper");
-  if (!(p.lower < p.upper))
-    v.Fail("lower", v.Written("lower") + " must be below upper = " + v.Written("upper"));
-  if (auto init = v.Number("initial")) {
-    if (!(*init >= p.lower && *init <= p.upper))
-      v.Fail("initial", v.Written("initial") + " is outside the bounds [" + v.Written("lower") + ", " +
-                            v.Written("upper") + "]");
-    p.initial = *init;
-  } else {
-    const double current = document.Number(p.path);
-    if (!(current >= p.lower && current <= p.upper))
-      v.Fail("path", "the problem's value of " + p.path + ", " + detail::FormatNumber(current) +
-                         ", is outside the bounds [" + v.Written("lower") + ", " + v.Written("upper") +
-                         "]; give initial = …");
-  }
-  v.ReadBool("log_scale", &p.log_scale);
-  if (p.log_scale && !(p.lower > 0.0))
-    v.Fail("log_scale", "needs lower > 0, but lower = " + v.Written("lower"));
+  p.path = detail::ReadParameterPath(v, document, "design variables");
+  detail::ReadBoundsAndStart(v, document, true, &p);
   return p;
 }
 
-inverse::OperatingPoint ReadPoint(const Document& doc, const Entry& entry,
+inverse::OperatingPoint ReadPoint(const Entry& entry,
                                   const ProblemDocument& document, std::size_t index,
                                   const std::set<std::string>& freed) {
   const Section& s = entry.section;
@@ -89,27 +38,8 @@ inverse::OperatingPoint ReadPoint(const Document& doc, const Entry& entry,
   p.name = s.String("name").value_or("point" + std::to_string(index + 1));
   if (p.name.empty()) s.Fail("name", "must not be empty");
   p.weight = s.Number("weight", detail::kPositive).value_or(1.0);
-  const Section set = s.Sub("set");
-  if (!set.present()) return p;
-  // The keys are problem-file paths, quoted: set = { "engine.speed_rpm" = 2000 }.
-  for (auto&& [k, node] : *entry.table->get("set")->as_table()) {
-    const std::string path(k.str());
-    if (!node.is_value())
-      set.Fail(path, "expected a value; write the problem key as one quoted path, e.g. "
-                     "set = { \"engine.speed_rpm\" = 2000 }");
-    if (freed.count(path)) set.Fail(path, "is a design variable; an operating point cannot set it");
-    const std::string literal = set.Written(path);
-    try {
-      ProblemDocument edited = document;
-      edited.SetLiteral(path, literal);
-      (void)edited.Build();
-    } catch (const InputError& e) {
-      set.Fail(path, literal + ": " + (e.key().empty() || e.key() == path
-                                           ? e.reason()
-                                           : e.key() + ": " + e.reason()));
-    }
-    p.set.emplace_back(path, literal);
-  }
+  p.set = detail::ReadOverrides(entry, document, freed,
+                                "is a design variable; an operating point cannot set it");
   return p;
 }
 
@@ -143,21 +73,7 @@ inverse::DesignConstraint ReadConstraint(const Section& c, const std::set<std::s
 
 inverse::DesignStudy ReadOptimisationSection(const ProblemDocument& document) {
   const std::string& file = document.file_label();
-  toml::table root;
-#if TOML_EXCEPTIONS
-  try {
-    root = toml::parse(document.text(), std::string_view(file));
-  } catch (const toml::parse_error& e) {
-    throw InputError(file, static_cast<int>(e.source().begin.line), "",
-                     "TOML syntax error: " + std::string(e.description()));
-  }
-#else
-  toml::parse_result parsed = toml::parse(document.text(), std::string_view(file));
-  if (!parsed)
-    throw InputError(file, static_cast<int>(parsed.error().source().begin.line), "",
-                     "TOML syntax error: " + std::string(parsed.error().description()));
-  root = std::move(parsed).table();
-#endif
+  const toml::table root = detail::ParseRoot(document);
   const Document doc{file, document.text()};
   const Section top(doc, &root, "", 0);
   const Section opt = top.Sub("optimisation");
@@ -201,7 +117,7 @@ inverse::DesignStudy ReadOptimisationSection(const ProblemDocument& document) {
   opt.ReadInt("threads", 0, &study.options.threads);
 
   std::set<std::string> freed;
-  for (const Entry& e : Entries(doc, opt, table, "variable")) {
+  for (const Entry& e : detail::ArrayOfTables(doc, opt, table, "variable")) {
     study.variables.push_back(ReadVariable(e.section, document));
     if (!freed.insert(study.variables.back().path).second)
       e.section.Fail("path", "\"" + study.variables.back().path + "\" is a design variable twice");
@@ -210,9 +126,9 @@ inverse::DesignStudy ReadOptimisationSection(const ProblemDocument& document) {
     opt.Fail("variable", "at least one [[optimisation.variable]] (path, lower, upper) is needed");
 
   std::set<std::string> names;
-  const auto points = Entries(doc, opt, table, "operating_point");
+  const auto points = detail::ArrayOfTables(doc, opt, table, "operating_point");
   for (std::size_t i = 0; i < points.size(); ++i) {
-    study.points.push_back(ReadPoint(doc, points[i], document, i, freed));
+    study.points.push_back(ReadPoint(points[i], document, i, freed));
     if (!names.insert(study.points.back().name).second)
       points[i].section.Fail("name", "\"" + study.points.back().name + "\" names two operating points");
   }
@@ -220,7 +136,7 @@ inverse::DesignStudy ReadOptimisationSection(const ProblemDocument& document) {
     study.points.push_back(inverse::OperatingPoint{"base", 1.0, {}});
     names.insert("base");
   }
-  for (const Entry& e : Entries(doc, opt, table, "constraint"))
+  for (const Entry& e : detail::ArrayOfTables(doc, opt, table, "constraint"))
     study.constraints.push_back(ReadConstraint(e.section, names));
 
   std::string why;

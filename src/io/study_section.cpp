@@ -1,6 +1,8 @@
 // Shared pieces of the study-section loaders (see header).
 #include "study_section.hpp"
 
+#include <cmath>
+
 #include "ringsim/common/input_error.hpp"
 
 namespace ringsim::io::detail {
@@ -81,6 +83,36 @@ std::string ReadParameterPath(const Section& s, const ProblemDocument& document,
   if (integer)
     s.Fail("path", "\"" + path + "\" is an integer key; only real-valued keys can be " + what);
   return path;
+}
+
+void ReadBoundsAndStart(const Section& s, const ProblemDocument& document, bool bounds_required,
+                        inverse::FreeParameter* p) {
+  if (bounds_required) {
+    p->lower = s.RequireNumber("lower");
+    p->upper = s.RequireNumber("upper");
+  } else {
+    if (auto v = s.Number("lower")) p->lower = *v;
+    if (auto v = s.Number("upper")) p->upper = *v;
+  }
+  if (!(p->lower < p->upper))
+    s.Fail("lower", s.Written("lower") + " must be below upper = " + FormatNumber(p->upper));
+  const double current = document.Number(p->path);
+  if (auto v = s.Number("initial")) {
+    if (!(*v >= p->lower && *v <= p->upper))
+      s.Fail("initial", s.Written("initial") + " is outside the bounds [" + FormatNumber(p->lower) + ", " +
+                            FormatNumber(p->upper) + "]");
+    p->initial = *v;
+  } else if (!(current >= p->lower && current <= p->upper)) {
+    s.Fail("path", "the problem's value of " + p->path + ", " + FormatNumber(current) +
+                       ", is outside the bounds [" + FormatNumber(p->lower) + ", " +
+                       FormatNumber(p->upper) + "]; give initial = …");
+  }
+  s.ReadBool("log_scale", &p->log_scale);
+  const double start = std::isnan(p->initial) ? current : p->initial;
+  if (p->log_scale && (p->lower < 0.0 || !(start > 0.0)))
+    s.Fail("log_scale", "needs positive values (lower ≥ 0 and a positive start), but the parameter starts at " +
+                            FormatNumber(start) +
+                            (p->lower < 0.0 ? " with lower = " + s.Written("lower") : std::string()));
 }
 
 }  // namespace ringsim::io::detail

@@ -40,4 +40,10 @@ std::vector<std::pair<std::string, std::string>> ReadOverrides(const TableEntry&
 /// The path of a freed parameter: a real-valued key of `document`.
 std::string ReadParameterPath(const Section& s, const ProblemDocument& document, const char* what);
 
+/// `lower`, `upper` (required or ±∞ when absent), `initial` (else the
+/// problem's value, which must then be inside the bounds) and `log_scale`
+/// (positive values only) of the parameter at p->path.
+void ReadBoundsAndStart(const Section& s, const ProblemDocument& document, bool bounds_required,
+                        inverse::FreeParameter* p);
+
 }  // namespace ringsim::io::detail
