@@ -332,6 +332,9 @@ void ReadSolver(const Section& s, reynolds::ReynoldsOptions* r, cycle::CycleOpti
                "max_balance_iterations"});
   s.ReadEnum("method", &r->method);
   s.ReadEnum("cavitation", &r->cavitation);
+  if (r->cavitation == reynolds::Cavitation::kJfo && r->method != reynolds::Method::kLcp)
+    s.Fail(s.Has("cavitation") ? "cavitation" : "method",
+           "cavitation = \"jfo\" needs method = \"lcp\" (the SOR baseline solves Swift-Stieber only)");
   s.ReadInt("nodes", 5, &r->nodes);
   s.ReadSi("cavitation_pressure_kPa", detail::kKilo, detail::kNonNegative, &r->cavitation_pressure_Pa);
   s.ReadSi("tolerance", detail::kSame, kOpenUnit, &r->tolerance);

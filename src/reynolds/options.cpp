@@ -15,6 +15,9 @@ bool ReynoldsOptions::IsValid(std::string* why) const {
     return validation::RejectField(why, "sor_relaxation", sor_relaxation, "must be in (0, 2) (seed Eq. 19)");
   if (!(sor_tolerance > 0.0) || sor_tolerance >= 1.0)
     return validation::RejectField(why, "sor_tolerance", sor_tolerance, "must be in (0, 1)");
+  if (cavitation == Cavitation::kJfo && method != Method::kLcp)
+    return validation::Reject(why, "cavitation = \"jfo\": needs method = \"lcp\" (the SOR baseline "
+                                   "solves Swift-Stieber only)");
   if (sor_max_sweeps < 1) return validation::RejectField(why, "sor_max_sweeps", sor_max_sweeps, "must be at least 1");
   return true;
 }

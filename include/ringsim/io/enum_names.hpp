@@ -92,7 +92,8 @@ struct EnumNames<reynolds::Method> {
 template <>
 struct EnumNames<reynolds::Cavitation> {
   using E = reynolds::Cavitation;
-  static constexpr std::array<EnumEntry<E>, 1> entries{{{E::kSwiftStieber, "swift_stieber"}}};
+  static constexpr std::array<EnumEntry<E>, 2> entries{
+      {{E::kSwiftStieber, "swift_stieber"}, {E::kJfo, "jfo"}}};
 };
 template <>
 struct EnumNames<CycleMode> {

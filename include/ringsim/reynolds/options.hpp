@@ -6,7 +6,11 @@ namespace ringsim::reynolds {
 
 /// Cavitation condition. Swift–Stieber (Reynolds) is solved as a linear
 /// complementarity problem p ≥ p_cav, A p − b ≥ 0, (p − p_cav)(A p − b) = 0.
-enum class Cavitation { kSwiftStieber };
+/// kJfo: mass-conserving Jakobsson–Floberg–Olsson cavitation in the p–θ
+/// complementarity form (Giacopini et al. 2010): p − p_cav ≥ 0, 1 − θ ≥ 0,
+/// (p − p_cav)(1 − θ) = 0 with the mass balance of ρθh (jfo1d.hpp); needs
+/// method = kLcp.
+enum class Cavitation { kSwiftStieber, kJfo };
 
 /// kLcp: primal–dual active-set (semismooth Newton) on the tridiagonal
 /// system, with pressure-dependent viscosity/density updated inside the

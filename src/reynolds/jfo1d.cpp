@@ -1,0 +1,322 @@
+// SPEC §5: mass-conserving JFO cavitation, p–θ complementarity (Giacopini
+// et al. 2010) solved by a semismooth Newton / primal–dual active-set method
+// with one tridiagonal solve per iteration (docs/theory.md).
+#include "ringsim/reynolds/jfo1d.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "assembly.hpp"
+#include "ringsim/common/input_error.hpp"
+#include "tridiagonal.hpp"
+
+namespace ringsim::reynolds {
+namespace {
+
+/// Node whose θ a face carries (first-order upwind in the direction of u).
+inline int Upwind(int face, double u) { return u >= 0.0 ? face : face + 1; }
+
+/// Pressure scale of the convergence test, as the Swift–Stieber solver's:
+/// the film's gauge range, floored at 1 % of the absolute level.
+double PressureScale(const Reynolds1DInput& in, double p_cav, const std::vector<double>& p) {
+  double scale = std::max({std::abs(in.p_combustion_Pa - in.p_crankcase_Pa),
+                           1e-2 * std::max({p_cav, in.p_combustion_Pa, in.p_crankcase_Pa}), 1.0});
+  for (double v : p) scale = std::max(scale, std::abs(v - p_cav));
+  return scale;
+}
+
+/// Edge values of θ: the upstream edge is the supply, the downstream edge
+/// carries what leaves through the last face (it has no balance of its own).
+void SetEdgeFilmFractions(int n, double u, double inlet, Jfo1DWorkspace& jws) {
+  if (u >= 0.0) {
+    jws.theta[0] = inlet;
+    jws.theta[n - 1] = jws.theta[n - 2];
+  } else {
+    jws.theta[n - 1] = inlet;
+    jws.theta[0] = jws.theta[1];
+  }
+}
+
+/// Fluxes, residuals and both Jacobian blocks at the current (p, θ). The
+/// rows are the Swift–Stieber rows of assembly.cpp with the Couette flux of
+/// each face multiplied by the upwind θ and the squeeze content ρθh.
+void AssembleJfo(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWorkspace& ws,
+                 Jfo1DWorkspace& jws) {
+  const int n = g.nodes();
+  const double dx = g.dx_m, inv_dx = 1.0 / dx;
+  const double u = in.entrainment_m_s;
+  const double* rho = ws.rho_kg_m3.data();
+  const double* m = ws.rho_over_eta.data();
+  const double* dm = ws.d_rho_over_eta_dp.data();
+  const double* drho = ws.drho_dp.data();
+  const double* p = ws.p_Pa.data();
+  const double* th = jws.theta.data();
+  for (int f = 0; f + 1 < n; ++f) {
+    const double h = in.h_face_m[f];
+    ws.k_face[f] = 0.5 * (m[f] + m[f + 1]) * (h * h * h / 12.0);
+    jws.a_face[f] = u * 0.5 * (rho[f] + rho[f + 1]) * h;
+    ws.couette_face[f] = jws.a_face[f] * th[Upwind(f, u)];
+  }
+  const bool squeeze = in.dt_s > 0.0;
+  const double sq = squeeze ? dx / in.dt_s : 0.0;
+  const bool forward = u >= 0.0;
+  for (int i = 1; i + 1 < n; ++i) {
+    const double km = ws.k_face[i - 1], kp = ws.k_face[i];
+    const double qm = ws.couette_face[i - 1] - km * (p[i] - p[i - 1]) * inv_dx;
+    const double qp = ws.couette_face[i] - kp * (p[i + 1] - p[i]) * inv_dx;
+    double R = qp - qm;
+    if (squeeze) R += sq * (rho[i] * th[i] * in.h_node_m[i] - in.rho_h_old_kg_m2[i]);
+    jws.residual[i] = R;
+    ws.residual[i] = R;
+    // ∂R/∂p, with the pressure dependence of ρ/η (faces) and ρ (Couette,
+    // squeeze) as in assembly.cpp.
+    const double hm = in.h_face_m[i - 1], hp = in.h_face_m[i];
+    const double cm = hm * hm * hm / 24.0, cp = hp * hp * hp / 24.0;
+    const double gm = (p[i] - p[i - 1]) * inv_dx, gp = (p[i] - p[i + 1]) * inv_dx;
+    const double tm = th[Upwind(i - 1, u)], tp = th[Upwind(i, u)];
+    jws.jp_l[i] = -km * inv_dx + dm[i - 1] * cm * gm - 0.5 * u * drho[i - 1] * hm * tm;
+    jws.jp_u[i] = -kp * inv_dx + dm[i + 1] * cp * gp + 0.5 * u * drho[i + 1] * hp * tp;
+    double dpd = (km + kp) * inv_dx + dm[i] * (cm * gm + cp * gp) + 0.5 * u * drho[i] * (hp * tp - hm * tm);
+    if (squeeze) dpd += sq * drho[i] * th[i] * in.h_node_m[i];
+    jws.jp_d[i] = dpd;
+    ws.a_diag[i] = (km + kp) * inv_dx;
+    // ∂R/∂θ: Couette of the face downstream of the upwind node, squeeze.
+    double tl = 0.0, td = 0.0, tu = 0.0;
+    if (forward) {
+      td += jws.a_face[i];
+      tl -= jws.a_face[i - 1];
+    } else {
+      tu += jws.a_face[i];
+      td -= jws.a_face[i - 1];
+    }
+    if (squeeze) td += sq * rho[i] * in.h_node_m[i];
+    jws.jt_l[i] = tl;
+    jws.jt_d[i] = td;
+    jws.jt_u[i] = tu;
+  }
+}
+
+/// Loads the mixed-unknown tridiagonal system of one Newton step: column j
+/// is δp_j on full nodes, δθ_j on cavitated ones; the pinned variable's
+/// change (θ → 1 or p → p_cav) moves to the right-hand side. A cavitated
+/// node with no Couette and no squeeze (u = 0, steady) has no θ equation;
+/// its diagonal is floored (θ is then arbitrary and stays put).
+void LoadStep(int n, double p_cav, const Reynolds1DWorkspace& ws, Jfo1DWorkspace& jws,
+              const std::vector<double>& rhs_source) {
+  const auto& p = ws.p_Pa;
+  const auto& th = jws.theta;
+  for (int i = 1; i + 1 < n; ++i) {
+    const bool fl = i > 1 && jws.full[i - 1], fd = jws.full[i], fu = i + 2 < n && jws.full[i + 1];
+    double rhs = -rhs_source[i];
+    auto pinned = [&](int j, bool f, double jp, double jt) {
+      if (j < 1 || j > n - 2) return 0.0;
+      return f ? jt * (1.0 - th[j]) : jp * (p_cav - p[j]);
+    };
+    rhs -= pinned(i - 1, fl, jws.jp_l[i], jws.jt_l[i]);
+    rhs -= pinned(i, fd, jws.jp_d[i], jws.jt_d[i]);
+    rhs -= pinned(i + 1, fu, jws.jp_u[i], jws.jt_u[i]);
+    jws.t_lower[i] = i > 1 ? (jws.full[i - 1] ? jws.jp_l[i] : jws.jt_l[i]) : 0.0;
+    jws.t_upper[i] = i + 2 < n ? (jws.full[i + 1] ? jws.jp_u[i] : jws.jt_u[i]) : 0.0;
+    double d = fd ? jws.jp_d[i] : jws.jt_d[i];
+    if (!fd) d = std::max(d, 1e-14 * ws.a_diag[i] * std::max(1.0, std::abs(p_cav)));
+    jws.t_diag[i] = d;
+    jws.t_rhs[i] = rhs;
+  }
+}
+
+/// Cold start: the Swift–Stieber solution fixes p and the cavitated set;
+/// θ = 1 everywhere, so the first Newton step transports θ through it.
+void ColdStart(const Grid1D& g, const lubricant::Lubricant& oil, const ReynoldsOptions& opt,
+               const Jfo1DInput& in, Reynolds1DWorkspace& ws, Jfo1DWorkspace& jws) {
+  ReynoldsOptions ss = opt;
+  ss.cavitation = Cavitation::kSwiftStieber;
+  ws.warm = false;
+  SolveReynolds1D(g, oil, ss, in.film, ws);
+  const int n = g.nodes();
+  std::fill(jws.theta.begin(), jws.theta.end(), 1.0);
+  for (int i = 0; i < n; ++i) jws.full[i] = ws.cavitated[i] ? 0 : 1;
+  jws.full[0] = jws.full[n - 1] = 1;
+  ws.properties_valid = false;
+}
+
+}  // namespace
+
+void Jfo1DWorkspace::Resize(int nodes) {
+  if (static_cast<int>(theta.size()) == nodes) return;
+  for (auto* v : {&theta, &residual, &jp_l, &jp_d, &jp_u, &jt_l, &jt_d, &jt_u, &t_lower, &t_diag,
+                  &t_upper, &t_rhs, &dz, &dz_dh})
+    v->assign(nodes, 0.0);
+  a_face.assign(nodes - 1, 0.0);
+  full.assign(nodes, 1);
+  warm = false;
+  dz_dh_valid = false;
+}
+
+Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
+                             const ReynoldsOptions& opt, const Jfo1DInput& input,
+                             Reynolds1DWorkspace& ws, Jfo1DWorkspace& jws) {
+  const Reynolds1DInput& in = input.film;
+  const int n = g.nodes();
+  if (static_cast<int>(in.h_node_m.size()) != n || static_cast<int>(in.h_face_m.size()) != n - 1 ||
+      (in.dt_s > 0.0 && static_cast<int>(in.rho_h_old_kg_m2.size()) != n))
+    throw SolverError("SolveJfo1D: film arrays do not match the grid");
+  ws.Resize(n);
+  jws.Resize(n);
+  const double p_cav = opt.cavitation_pressure_Pa;
+  const double u = in.entrainment_m_s;
+  if (!jws.warm) ColdStart(g, oil, opt, input, ws, jws);
+  ws.p_Pa[0] = in.p_combustion_Pa;
+  ws.p_Pa[n - 1] = in.p_crankcase_Pa;
+  jws.full[0] = jws.full[n - 1] = 1;
+  SetEdgeFilmFractions(n, u, input.inlet_film_fraction, jws);
+
+  const bool nonlinear = detail::PressureDependent(oil);
+  const lubricant::IsothermalOil iso = oil.AtTemperature(in.temperature_K);
+  detail::UpdateThinning(oil, in, ws);
+  detail::BeginProperties(oil, iso, ws);
+  Reynolds1DSummary s;
+  jws.restarts = 0;
+  const int limit = std::max(opt.max_iterations, n);
+  // A warm start far from the solution (a flow reversal at a dead centre, a
+  // bisection step of the radial balance) moves each edge of a cavitated
+  // zone about one node per iteration; past this many iterations the solve
+  // restarts once from the Swift–Stieber solution, whose direct
+  // complementarity step places the rupture at once.
+  constexpr int kRestartAfter = 12;
+  const double tol = std::max(opt.tolerance, 1e-11);
+  bool refresh = true;  // node properties must be (re)evaluated
+  for (int it = 0; it < limit; ++it) {
+    if (it == kRestartAfter && jws.restarts == 0) {
+      ColdStart(g, oil, opt, input, ws, jws);
+      ws.p_Pa[0] = in.p_combustion_Pa;
+      ws.p_Pa[n - 1] = in.p_crankcase_Pa;
+      SetEdgeFilmFractions(n, u, input.inlet_film_fraction, jws);
+      detail::UpdateThinning(oil, in, ws);
+      detail::BeginProperties(oil, iso, ws);
+      ++jws.restarts;
+      refresh = true;
+    }
+    if (refresh || nonlinear) detail::UpdateProperties(iso, ws);
+    refresh = false;
+    AssembleJfo(g, in, ws, jws);
+    const double scale = PressureScale(in, p_cav, ws.p_Pa);
+    // Natural residuals: mass balance in pressure units on full nodes and in
+    // θ on cavitated ones; complementarity violations switch nodes (all at
+    // once, the primal–dual active-set rule): a full node below p_cav
+    // cavitates, a cavitated node over-filled (θ > 1) becomes full.
+    double r_max = 0.0;
+    int switches = 0, active = 0;
+    for (int i = 1; i + 1 < n; ++i) {
+      if (jws.full[i]) {
+        r_max = std::max(r_max, std::abs(jws.residual[i]) / (jws.jp_d[i] * scale));
+        if (ws.p_Pa[i] - p_cav < -tol * scale) jws.full[i] = 0, ++switches;
+      } else {
+        const double d = jws.jt_d[i];
+        if (d > 0.0) r_max = std::max(r_max, std::abs(jws.residual[i]) / d);
+        if (jws.theta[i] > 1.0 + tol) jws.full[i] = 1, ++switches;
+      }
+      active += jws.full[i] ? 0 : 1;
+    }
+    s.iterations = it;
+    s.active_nodes = active;
+    s.change = r_max;
+    if (it > 0 && switches == 0 && r_max <= tol) {
+      s.converged = true;
+      break;
+    }
+    // Newton step on the current set.
+    LoadStep(n, p_cav, ws, jws, jws.residual);
+    detail::SolveTridiagonal(jws.t_lower, jws.t_diag, jws.t_upper, jws.t_rhs, 1, n - 2, jws.dz);
+    for (int i = 1; i + 1 < n; ++i) {
+      if (jws.full[i]) {
+        ws.p_Pa[i] += jws.dz[i];
+        jws.theta[i] = 1.0;
+      } else {
+        ws.p_Pa[i] = p_cav;
+        jws.theta[i] += jws.dz[i];
+      }
+    }
+    SetEdgeFilmFractions(n, u, input.inlet_film_fraction, jws);
+    s.iterations = it + 1;
+  }
+  for (int i = 0; i < n; ++i) ws.cavitated[i] = (i > 0 && i + 1 < n && !jws.full[i]) ? 1 : 0;
+  jws.warm = s.converged;
+  ws.warm = s.converged;
+  ws.dp_dh_valid = false;
+  jws.dz_dh_valid = false;
+  return s;
+}
+
+double JfoLoadSensitivity(const Grid1D& g, const Jfo1DInput& input, Reynolds1DWorkspace& ws,
+                          Jfo1DWorkspace& jws) {
+  // Differentiating R(p, θ, h) = 0 for a uniform shift of h on the converged
+  // set: J dz/dh = −∂R/∂h with ∂k/∂h = 3k/h, ∂(u ρh θ)/∂h = u ρ θ and the
+  // squeeze Δx ρ θ/Δt (ρ, η held).
+  const Reynolds1DInput& in = input.film;
+  const int n = g.nodes();
+  const double dx = g.dx_m, inv_dx = 1.0 / dx;
+  const double u = in.entrainment_m_s;
+  const double sq = in.dt_s > 0.0 ? dx / in.dt_s : 0.0;
+  const auto& p = ws.p_Pa;
+  const auto& th = jws.theta;
+  auto dq = [&](int f) {
+    const double rho_f = 0.5 * (ws.rho_kg_m3[f] + ws.rho_kg_m3[f + 1]);
+    const double h = in.h_face_m[f];
+    const double dk = 0.125 * (ws.rho_over_eta[f] + ws.rho_over_eta[f + 1]) * h * h;  // 3k/h
+    return u * rho_f * th[Upwind(f, u)] - dk * (p[f + 1] - p[f]) * inv_dx;
+  };
+  std::vector<double>& src = jws.dz_dh;  // ∂R/∂h, then overwritten by the solution
+  for (int i = 1; i + 1 < n; ++i) src[i] = dq(i) - dq(i - 1) + sq * ws.rho_kg_m3[i] * th[i];
+  // Same mixed system as a Newton step, with nothing pinned.
+  for (int i = 1; i + 1 < n; ++i) {
+    jws.t_lower[i] = i > 1 ? (jws.full[i - 1] ? jws.jp_l[i] : jws.jt_l[i]) : 0.0;
+    jws.t_upper[i] = i + 2 < n ? (jws.full[i + 1] ? jws.jp_u[i] : jws.jt_u[i]) : 0.0;
+    double d = jws.full[i] ? jws.jp_d[i] : jws.jt_d[i];
+    if (!jws.full[i]) d = std::max(d, 1e-14 * ws.a_diag[i] * std::max(1.0, std::abs(p[i])));
+    jws.t_diag[i] = d;
+    jws.t_rhs[i] = -src[i];
+  }
+  detail::SolveTridiagonal(jws.t_lower, jws.t_diag, jws.t_upper, jws.t_rhs, 1, n - 2, jws.dz_dh);
+  jws.dz_dh[0] = jws.dz_dh[n - 1] = 0.0;
+  double dW = 0.0;
+  for (int i = 1; i + 1 < n; ++i)
+    if (jws.full[i]) dW += jws.dz_dh[i] * dx;  // edges: dp = 0 (trapezoid)
+  jws.dz_dh_valid = true;
+  return dW;
+}
+
+void JfoPredictUniformShift(double dh_m, double p_cav, Reynolds1DWorkspace& ws, Jfo1DWorkspace& jws) {
+  if (!jws.warm || !jws.dz_dh_valid) return;
+  const int n = static_cast<int>(jws.theta.size());
+  for (int i = 1; i + 1 < n; ++i) {
+    if (jws.full[i])
+      ws.p_Pa[i] = std::max(p_cav, ws.p_Pa[i] + dh_m * jws.dz_dh[i]);
+    else
+      jws.theta[i] = std::min(1.0, jws.theta[i] + dh_m * jws.dz_dh[i]);
+  }
+  jws.dz_dh_valid = false;
+}
+
+JfoMassBalance ComputeJfoMassBalance(const Grid1D& g, const Jfo1DInput& input,
+                                     const Reynolds1DWorkspace& ws, const Jfo1DWorkspace& jws) {
+  const Reynolds1DInput& in = input.film;
+  const int n = g.nodes();
+  const bool forward = in.entrainment_m_s >= 0.0;
+  const double q_first = FaceMassFlux(g, ws, 0), q_last = FaceMassFlux(g, ws, n - 2);
+  JfoMassBalance b;
+  b.inflow_kg_m_s = forward ? q_first : -q_last;
+  b.outflow_kg_m_s = forward ? q_last : -q_first;
+  double acc = 0.0, content = 0.0;
+  for (int i = 1; i + 1 < n; ++i) {
+    const double m = ws.rho_kg_m3[i] * jws.theta[i] * in.h_node_m[i];
+    content += m * g.dx_m;
+    if (in.dt_s > 0.0) acc += (m - in.rho_h_old_kg_m2[i]) * g.dx_m / in.dt_s;
+  }
+  b.accumulation_kg_m_s = acc;
+  b.content_kg_per_m = content;
+  const double ref = std::max({std::abs(b.inflow_kg_m_s), std::abs(b.outflow_kg_m_s), std::abs(acc), 1e-300});
+  b.relative_error = std::abs(b.inflow_kg_m_s - b.outflow_kg_m_s - acc) / ref;
+  return b;
+}
+
+}  // namespace ringsim::reynolds
