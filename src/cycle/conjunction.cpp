@@ -66,10 +66,24 @@ ConjunctionLoads SolveConjunctionLoads(const ConjunctionModel& model, const Conj
   // extrapolated guess of the next crank step. Not across big jumps (a
   // bisection), where a linear prediction says little.
   const double dh = h_min_m - ws.last_h_min_m;
-  if (ws.last_h_min_m > 0.0 && std::abs(dh) <= 0.25 * ws.last_h_min_m)
-    reynolds::PredictUniformShift(dh, p_cav, ws.reynolds);
+  const bool predict = ws.last_h_min_m > 0.0 && std::abs(dh) <= 0.25 * ws.last_h_min_m;
   ws.last_h_min_m = h_min_m;
   ConjunctionLoads loads;
+  if (model.problem().reynolds.cavitation == reynolds::Cavitation::kJfo) {
+    // SPEC §5 mass-conserving cavitation: θ carried in ws.jfo.
+    const reynolds::Jfo1DInput jin{in, c.inlet_film_fraction};
+    if (predict) reynolds::JfoPredictUniformShift(dh, p_cav, ws.reynolds, ws.jfo);
+    loads.reynolds = reynolds::SolveJfo1D(g, model.oil(), model.problem().reynolds, jin, ws.reynolds, ws.jfo);
+    const auto& p = ws.reynolds.p_Pa;
+    loads.film_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i]; });
+    loads.film_gauge_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i] - p_cav; });
+    double asperity_slope;
+    model.face_asperity_load().Evaluate(h_min_m, &loads.asperity_N_per_m, &asperity_slope);
+    if (want_slope)
+      loads.slope_N_per_m2 = reynolds::JfoLoadSensitivity(g, jin, ws.reynolds, ws.jfo) + asperity_slope;
+    return loads;
+  }
+  if (predict) reynolds::PredictUniformShift(dh, p_cav, ws.reynolds);
   loads.reynolds = reynolds::SolveReynolds1D(g, model.oil(), model.problem().reynolds, in, ws.reynolds);
   const auto& p = ws.reynolds.p_Pa;
   loads.film_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i]; });
@@ -111,9 +125,11 @@ ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
   // with the film, so friction has no jump when a node changes state (the
   // calibration differentiates it).
   auto& theta = ws.film_fraction;
-  theta.assign(n, 1.0);
+  const bool jfo = model.problem().reynolds.cavitation == reynolds::Cavitation::kJfo;
+  if (jfo) theta = ws.jfo.theta;  // SPEC §5: Couette on the transported θ
+  else theta.assign(n, 1.0);
   double h_r = h[first];
-  for (int i = first;; i += dir) {
+  for (int i = first; !jfo; i += dir) {
     if (rs.cavitated[i]) {
       const int a = i - dir;  // upstream neighbour
       if (i != first && !rs.cavitated[a]) {
@@ -169,6 +185,20 @@ ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
   const auto cb = reynolds::FindCavitationBoundaries(g, MakeInput(c, ws), rs);
   out.x_rupture_m = cb.x_rupture_m;
   out.x_reformation_m = cb.x_reformation_m;
+
+  // The oil left behind: outflow through the trailing-edge face, carried
+  // away by the liner at |U| (SPEC §8, starved inlet of the next pass).
+  out.trailing_film_fraction = theta[last];
+  const int out_face = dir > 0 ? n - 2 : 0;
+  const double q_out = dir * reynolds::FaceMassFlux(g, rs, out_face);
+  const double rho_out = 0.5 * (rs.rho_kg_m3[out_face] + rs.rho_kg_m3[out_face + 1]);
+  constexpr double kMinLeavingSpeed_m_s = 1e-3;
+  out.oil_film_left_m = std::abs(U) > kMinLeavingSpeed_m_s ? std::max(0.0, q_out / (rho_out * std::abs(U)))
+                                                           : 0.5 * theta[last] * h[last];
+  out.oil_net_inflow_kg_per_m_s = reynolds::FaceMassFlux(g, rs, 0) - reynolds::FaceMassFlux(g, rs, n - 2);
+  double content = 0.0;
+  for (int i = 1; i + 1 < n; ++i) content += rs.rho_kg_m3[i] * (jfo ? theta[i] : 1.0) * h[i];
+  out.oil_content_kg_per_m = content * dx;
   return out;
 }
 

@@ -88,6 +88,11 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
     for (int i = 0; i < n; ++i)
       prev.rho_h_kg_m2[i] = rho0 * (opt.initial_film_m + model.profile_node_m()[i]);
   }
+  const bool jfo = problem.reynolds.cavitation == reynolds::Cavitation::kJfo;
+  double content_start = 0.0;     // oil content before the first step of the current cycle
+  double reported_start = 0.0;    // ... of the reported cycle
+  for (int i = 1; i + 1 < n; ++i) content_start += prev.rho_h_kg_m2[i];
+  content_start *= model.grid().dx_m * circ;
   CycleResult result;
   std::vector<CrankStepResult> rows(steps);
   const int max_cycles = opt.squeeze ? opt.max_cycles : 1;
@@ -137,6 +142,7 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       }
       if (k == 0) h_start_previous = bal.h_min_m;
       if (cycle > max_cycles) break;  // the extra cycle only measures periodicity
+      if (k == 0 && cycle > 1) content_start = rows[steps - 1].oil_content_kg;
 
       const ConjunctionOutputs out = EvaluateConjunctionOutputs(model, c, ws);
       CrankStepResult& row = rows[k];
@@ -161,17 +167,26 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       row.x_rupture_m = out.x_rupture_m;
       row.x_reformation_m = out.x_reformation_m;
       row.cavitated_fraction = out.cavitated_fraction;
+      row.trailing_film_fraction = out.trailing_film_fraction;
+      row.oil_film_left_m = out.oil_film_left_m;
+      row.oil_net_inflow_kg_s = out.oil_net_inflow_kg_per_m_s * circ;
+      row.oil_content_kg = out.oil_content_kg_per_m * circ;
       row.balance_residual = bal.relative_residual;
       row.reynolds_solves = bal.reynolds_solves;
 
       prev.h_before_m = prev.h_min_m;
       prev.h_min_m = bal.h_min_m;
+      // Squeeze history: the oil content ρh, or ρθh with the film fraction
+      // transported by JFO (SPEC §5), which makes reformation mass-conserving.
       for (int i = 0; i < n; ++i)
-        prev.rho_h_kg_m2[i] = ws.reynolds.rho_kg_m3[i] * ws.h_node_m[i];
+        prev.rho_h_kg_m2[i] = ws.reynolds.rho_kg_m3[i] * ws.h_node_m[i] * (jfo ? ws.jfo.theta[i] : 1.0);
       if (run.progress && (k % std::max(1, steps / 20) == 0))
         run.progress(cycle, static_cast<double>(k) / steps);
     }
-    if (!periodic && cycle <= max_cycles) result.steps = rows;
+    if (!periodic && cycle <= max_cycles) {
+      result.steps = rows;
+      reported_start = content_start;
+    }
   }
 
   CycleSummary& sum = result.summary;
@@ -201,6 +216,20 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
   for (const auto& row : result.steps) {
     energy += row.power_W * dt;
     sum.max_balance_residual = std::max(sum.max_balance_residual, row.balance_residual);
+  }
+  double net = 0.0, exchanged = 0.0, film_left = 0.0;
+  for (const auto& row : result.steps) {
+    net += row.oil_net_inflow_kg_s * dt;
+    exchanged += std::abs(row.oil_net_inflow_kg_s) * dt;
+    film_left += row.oil_film_left_m;
+  }
+  if (!result.steps.empty()) {
+    // Quasi-static steps are steady: no accumulation between them.
+    const double accumulated = opt.squeeze ? result.steps.back().oil_content_kg - reported_start : 0.0;
+    sum.oil_net_per_cycle_kg = net;
+    sum.oil_exchanged_per_cycle_kg = exchanged;
+    sum.oil_balance_error = exchanged > 0.0 ? std::abs(net - accumulated) / exchanged : 0.0;
+    sum.mean_oil_film_left_m = film_left / static_cast<double>(result.steps.size());
   }
   sum.energy_per_cycle_J = energy;
   sum.cycle_mean_power_W = energy / (steps * dt);

@@ -38,6 +38,10 @@ const Column kColumns[] = {
     {"x_rupture_mm", [](const cycle::CrankStepResult& r) { return r.x_rupture_m * 1e3; }},
     {"x_reformation_mm", [](const cycle::CrankStepResult& r) { return r.x_reformation_m * 1e3; }},
     {"cavitated_fraction", [](const cycle::CrankStepResult& r) { return r.cavitated_fraction; }},
+    {"trailing_film_fraction", [](const cycle::CrankStepResult& r) { return r.trailing_film_fraction; }},
+    {"oil_film_left_um", [](const cycle::CrankStepResult& r) { return r.oil_film_left_m * 1e6; }},
+    {"oil_net_in_g_s", [](const cycle::CrankStepResult& r) { return r.oil_net_inflow_kg_s * 1e3; }},
+    {"oil_content_mg", [](const cycle::CrankStepResult& r) { return r.oil_content_kg * 1e6; }},
     {"twist_rad", [](const cycle::CrankStepResult& r) { return r.twist_rad; }},
     {"delta_min_um", [](const cycle::CrankStepResult& r) { return r.delta_min_m * 1e6; }},
     {"delta_max_um", [](const cycle::CrankStepResult& r) { return r.delta_max_m * 1e6; }},
@@ -92,6 +96,10 @@ std::string SummaryJson(const cycle::Problem& problem, const cycle::CycleResult&
   j["mean_reynolds_solves_per_step"] = s.mean_reynolds_solves;
   j["total_reynolds_solves"] = s.total_reynolds_solves;
   j["max_balance_residual"] = s.max_balance_residual;
+  j["oil_balance_error"] = s.oil_balance_error;
+  j["oil_net_per_cycle_mg"] = s.oil_net_per_cycle_kg * 1e6;
+  j["oil_exchanged_per_cycle_mg"] = s.oil_exchanged_per_cycle_kg * 1e6;
+  j["mean_oil_film_left_um"] = s.mean_oil_film_left_m * 1e6;
   j["wall_time_s"] = s.wall_time_s;
   nlohmann::ordered_json strokes;
   for (const auto& st : result.strokes) {

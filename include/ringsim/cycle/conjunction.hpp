@@ -10,6 +10,7 @@
 #include "ringsim/cycle/problem.hpp"
 #include "ringsim/film/profile.hpp"
 #include "ringsim/lubricant/lubricant.hpp"
+#include "ringsim/reynolds/jfo1d.hpp"
 #include "ringsim/reynolds/reynolds1d.hpp"
 
 namespace ringsim::cycle {
@@ -49,7 +50,10 @@ struct ConjunctionCondition {
   double p_crankcase_Pa = 0.0;     ///< p_l on the crankcase-side edge [Pa]
   double temperature_K = 313.15;   ///< liner (= oil) temperature [K]
   double dt_s = 0.0;               ///< time step of the implicit squeeze term; 0 = steady
-  std::span<const double> rho_h_old_kg_m2;  ///< ρh per node at the previous step (dt_s > 0)
+  /// Oil content per node at the previous step (dt_s > 0) [kg/m²]: ρh for
+  /// Swift–Stieber, ρθh (θ transported) for JFO.
+  std::span<const double> rho_h_old_kg_m2;
+  double inlet_film_fraction = 1.0;  ///< JFO: θ of the oil at the leading edge (1 = flooded) [-]
 };
 
 /// Loads per unit circumferential length at one h_m.
@@ -71,6 +75,20 @@ struct ConjunctionOutputs {
   double x_reformation_m = 0.0; ///< end of the cavitated zone; trailing edge if none [m]
   double cavitated_fraction = 0.0;  ///< cavitated share of the face width [-]
   double viscosity_at_min_film_Pa_s = 0.0;
+  /// Film fraction θ of the oil leaving at the trailing edge (downstream in
+  /// the direction of the sliding) [-]. JFO: the transported θ; Swift–Stieber:
+  /// its steady estimate h_r/h (1 without rupture).
+  double trailing_film_fraction = 1.0;
+  /// Oil film the ring leaves on the liner: the outflow through the
+  /// trailing edge over ρ|U| (the layer moving with the liner that carries
+  /// it; θh/2 for a Couette exit) [m]. Below |U| = 1 mm/s: θh/2 there.
+  double oil_film_left_m = 0.0;
+  /// Mass balance of the interior control volumes, per unit circumferential
+  /// length: net inflow (through the combustion-side face minus through the
+  /// crankcase-side face, +x flux convention) [kg/(m·s)] and the content
+  /// Σ Δx ρθh (θ = 1 for Swift–Stieber) [kg/m].
+  double oil_net_inflow_kg_per_m_s = 0.0;
+  double oil_content_kg_per_m = 0.0;
 };
 
 struct ConjunctionWorkspace {
@@ -79,6 +97,7 @@ struct ConjunctionWorkspace {
   std::vector<double> area_fraction;  ///< A_e/A per node [-]
   double last_h_min_m = 0.0;          ///< h_m of the last solve (0: none)
   reynolds::Reynolds1DWorkspace reynolds;
+  reynolds::Jfo1DWorkspace jfo;       ///< θ and solver state when cavitation = jfo
 };
 
 /// Solves Reynolds at film h_m and integrates the loads.

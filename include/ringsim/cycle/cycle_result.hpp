@@ -30,6 +30,10 @@ struct CrankStepResult {
   double x_rupture_m = 0.0;
   double x_reformation_m = 0.0;
   double cavitated_fraction = 0.0;
+  double trailing_film_fraction = 1.0;  ///< θ of the oil leaving at the trailing edge [-]
+  double oil_film_left_m = 0.0;      ///< film the ring leaves on the liner (outflow / ρ|U|) [m]
+  double oil_net_inflow_kg_s = 0.0;  ///< net oil into the conjunction (combustion side − crankcase side) [kg/s]
+  double oil_content_kg = 0.0;       ///< oil in the conjunction Σ ρθh dx · πD [kg]
   double twist_rad = 0.0;            ///< β; 0 for the rigid ring
   double delta_min_m = 0.0;          ///< Δ(φ) extrema; 0 for a rigid ring in a round bore
   double delta_max_m = 0.0;
@@ -59,6 +63,14 @@ struct CycleSummary {
   double energy_per_cycle_J = 0.0;   ///< ∮ P dt [J]
   double fmep_Pa = 0.0;              ///< ring FMEP = energy per cycle / V_d [Pa]
   double max_balance_residual = 0.0;
+  /// Oil balance of the conjunction over the reported cycle (SPEC §5):
+  /// |Σ Δt ṁ_net − (M_end − M_start)| / Σ Δt |ṁ_net|, ṁ_net the net inflow
+  /// and M the content. Discretely ~solver tolerance with JFO; Swift–Stieber
+  /// does not conserve mass in cavitated zones.
+  double oil_balance_error = 0.0;
+  double oil_net_per_cycle_kg = 0.0;  ///< Σ Δt ṁ_net over the cycle [kg]; → 0 when periodic
+  double oil_exchanged_per_cycle_kg = 0.0;  ///< Σ Δt |ṁ_net| [kg], the scale of the two above
+  double mean_oil_film_left_m = 0.0;  ///< cycle mean of oil_film_left_m [m]
   double mean_reynolds_solves = 0.0; ///< per crank step, over all cycles run
   long total_reynolds_solves = 0;
   double wall_time_s = 0.0;
