@@ -186,15 +186,14 @@ ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
   out.x_rupture_m = cb.x_rupture_m;
   out.x_reformation_m = cb.x_reformation_m;
 
-  // The oil left behind: outflow through the trailing-edge face, carried
-  // away by the liner at |U| (SPEC §8, starved inlet of the next pass).
+  // The oil left behind (SPEC §8, the supply of the next pass): the layer
+  // that moves on with the liner at U and carries the Couette flux
+  // u θ h = (U/2) θ h of the trailing-edge face, so ½ θ h there. At a
+  // cavitated exit (∂p/∂x = 0) this is the whole outflow over ρ|U|; the
+  // pressure-driven part of a full-film exit is in the oil flow ṁ instead.
   out.trailing_film_fraction = theta[last];
   const int out_face = dir > 0 ? n - 2 : 0;
-  const double q_out = dir * reynolds::FaceMassFlux(g, rs, out_face);
-  const double rho_out = 0.5 * (rs.rho_kg_m3[out_face] + rs.rho_kg_m3[out_face + 1]);
-  constexpr double kMinLeavingSpeed_m_s = 1e-3;
-  out.oil_film_left_m = std::abs(U) > kMinLeavingSpeed_m_s ? std::max(0.0, q_out / (rho_out * std::abs(U)))
-                                                           : 0.5 * theta[last] * h[last];
+  out.oil_film_left_m = 0.5 * theta[last] * ws.h_face_m[out_face];
   out.oil_net_inflow_kg_per_m_s = reynolds::FaceMassFlux(g, rs, 0) - reynolds::FaceMassFlux(g, rs, n - 2);
   double content = 0.0;
   for (int i = 1; i + 1 < n; ++i) content += rs.rho_kg_m3[i] * (jfo ? theta[i] : 1.0) * h[i];

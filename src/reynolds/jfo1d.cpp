@@ -165,8 +165,12 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   const double p_cav = opt.cavitation_pressure_Pa;
   const double u = in.entrainment_m_s;
   if (!jws.warm) ColdStart(g, oil, opt, input, ws, jws);
-  ws.p_Pa[0] = in.p_combustion_Pa;
-  ws.p_Pa[n - 1] = in.p_crankcase_Pa;
+  // An edge gas pressure below p_cav would drain a cavitated neighbour
+  // below θ = 0 (the gas cannot pull the film below the cavity pressure):
+  // the edge then acts at p_cav (docs/theory.md).
+  const double p_first = std::max(in.p_combustion_Pa, p_cav), p_last = std::max(in.p_crankcase_Pa, p_cav);
+  ws.p_Pa[0] = p_first;
+  ws.p_Pa[n - 1] = p_last;
   jws.full[0] = jws.full[n - 1] = 1;
   SetEdgeFilmFractions(n, u, input.inlet_film_fraction, jws);
 
@@ -188,8 +192,8 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   for (int it = 0; it < limit; ++it) {
     if (it == kRestartAfter && jws.restarts == 0) {
       ColdStart(g, oil, opt, input, ws, jws);
-      ws.p_Pa[0] = in.p_combustion_Pa;
-      ws.p_Pa[n - 1] = in.p_crankcase_Pa;
+      ws.p_Pa[0] = p_first;
+      ws.p_Pa[n - 1] = p_last;
       SetEdgeFilmFractions(n, u, input.inlet_film_fraction, jws);
       detail::UpdateThinning(oil, in, ws);
       detail::BeginProperties(oil, iso, ws);

@@ -79,9 +79,9 @@ struct ConjunctionOutputs {
   /// the direction of the sliding) [-]. JFO: the transported θ; Swift–Stieber:
   /// its steady estimate h_r/h (1 without rupture).
   double trailing_film_fraction = 1.0;
-  /// Oil film the ring leaves on the liner: the outflow through the
-  /// trailing edge over ρ|U| (the layer moving with the liner that carries
-  /// it; θh/2 for a Couette exit) [m]. Below |U| = 1 mm/s: θh/2 there.
+  /// Oil film the ring leaves on the liner: ½ θ h at the trailing-edge
+  /// face, the layer moving on with the liner at U that carries the Couette
+  /// flux (U/2) θ h (the whole outflow at a cavitated exit) [m].
   double oil_film_left_m = 0.0;
   /// Mass balance of the interior control volumes, per unit circumferential
   /// length: net inflow (through the combustion-side face minus through the

@@ -31,7 +31,7 @@ struct CrankStepResult {
   double x_reformation_m = 0.0;
   double cavitated_fraction = 0.0;
   double trailing_film_fraction = 1.0;  ///< θ of the oil leaving at the trailing edge [-]
-  double oil_film_left_m = 0.0;      ///< film the ring leaves on the liner (outflow / ρ|U|) [m]
+  double oil_film_left_m = 0.0;      ///< film the ring leaves on the liner, ½ θ h at the trailing edge [m]
   double oil_net_inflow_kg_s = 0.0;  ///< net oil into the conjunction (combustion side − crankcase side) [kg/s]
   double oil_content_kg = 0.0;       ///< oil in the conjunction Σ ρθh dx · πD [kg]
   double twist_rad = 0.0;            ///< β; 0 for the rigid ring

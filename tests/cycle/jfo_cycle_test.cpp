@@ -1,0 +1,82 @@
+// The cycle with mass-conserving JFO cavitation (SPEC §5, §7): θ carried
+// between crank steps closes the conjunction's oil balance step by step
+// and over the periodic cycle; film fractions stay in [0, 1]; the outputs
+// of issue 3 (cavitated fraction, trailing film fraction, oil film left on
+// the liner) are filled.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "ringsim/cycle/simulator.hpp"
+#include "ringsim/io/problem_loader.hpp"
+#include "ringsim/io/result_writer.hpp"
+#include "tolerance.hpp"
+
+namespace ringsim::cycle {
+namespace {
+
+Problem Load(const std::string& name) {
+  Problem p = io::LoadProblem(std::string(RINGSIM_PROBLEMS_DIR) + "/" + name);
+  p.cycle.crank_step_deg = 1.0;  // keeps the suite fast; the balance is exact per step anyway
+  return p;
+}
+
+TEST(JfoCycle, OilBalanceClosesOverThePeriodicCycle) {
+  const Problem p = Load("seed_engine_1500rpm_jfo.toml");
+  ASSERT_EQ(p.reynolds.cavitation, reynolds::Cavitation::kJfo);
+  const CycleResult r = SimulateCycle(p);
+  const auto& s = r.summary;
+  EXPECT_EQ(s.termination, CycleTermination::kPeriodic) << s.message;
+  std::printf("JFO cycle: oil balance error %.2e, net %.3e mg of %.3e mg exchanged per cycle, "
+              "%.2f solves per step, FMEP %.1f Pa\n",
+              s.oil_balance_error, s.oil_net_per_cycle_kg * 1e6, s.oil_exchanged_per_cycle_kg * 1e6,
+              s.mean_reynolds_solves, s.fmep_Pa);
+  // Inflow = outflow + accumulation, summed over the cycle.
+  EXPECT_LT(s.oil_balance_error, 1e-6);
+  // Periodic: what the conjunction takes in over a cycle, it gives back.
+  EXPECT_LT(std::abs(s.oil_net_per_cycle_kg), 1e-3 * s.oil_exchanged_per_cycle_kg);
+  double cavitated = 0.0;
+  for (const auto& row : r.steps) {
+    EXPECT_LE(row.balance_residual, p.cycle.load_tolerance) << row.crank_deg;
+    EXPECT_GE(row.trailing_film_fraction, 0.0) << row.crank_deg;
+    EXPECT_LE(row.trailing_film_fraction, 1.0) << row.crank_deg;
+    EXPECT_GE(row.oil_film_left_m, 0.0) << row.crank_deg;
+    EXPECT_GE(row.cavitated_fraction, 0.0);
+    EXPECT_LE(row.cavitated_fraction, 1.0);
+    const double half = 0.5 * p.ring.face_width_m * (1.0 + 1e-12);
+    EXPECT_LE(std::abs(row.x_rupture_m), half);
+    EXPECT_LE(std::abs(row.x_reformation_m), half);
+    cavitated = std::max(cavitated, row.cavitated_fraction);
+  }
+  EXPECT_GT(cavitated, 0.1);
+  EXPECT_GT(s.mean_oil_film_left_m, 0.0);
+  const std::string csv = io::CycleCsv(r);
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  EXPECT_NE(csv.find("trailing_film_fraction,oil_film_left_um"), std::string::npos);
+}
+
+TEST(JfoCycle, SwiftStieberDoesNotConserveOilAndJfoStaysClose) {
+  Problem jfo = Load("seed_engine_1500rpm_jfo.toml");
+  Problem ss = jfo;
+  ss.reynolds.cavitation = reynolds::Cavitation::kSwiftStieber;
+  const CycleResult rj = SimulateCycle(jfo), rs = SimulateCycle(ss);
+  std::printf("oil balance error over the cycle: Swift-Stieber %.3f, JFO %.2e; "
+              "FMEP JFO/SS = %.4f, film left JFO %.3f um vs SS %.3f um\n",
+              rs.summary.oil_balance_error, rj.summary.oil_balance_error,
+              rj.summary.fmep_Pa / rs.summary.fmep_Pa, rj.summary.mean_oil_film_left_m * 1e6,
+              rs.summary.mean_oil_film_left_m * 1e6);
+  EXPECT_GT(rs.summary.oil_balance_error, 1e-2);
+  EXPECT_LT(rj.summary.oil_balance_error, 1e-6);
+  // The load path is the same full film; friction differs by the
+  // cavitated zone's film fraction and the reformation, by a few per cent.
+  EXPECT_REL_NEAR(rj.summary.fmep_Pa, rs.summary.fmep_Pa, 0.05);
+  // The reduction of the minimum film due to starvation of the
+  // reformed zone is modest for a flooded ring.
+  for (size_t k = 0; k < rj.strokes.size(); ++k)
+    EXPECT_REL_NEAR(rj.strokes[k].h_min_m, rs.strokes[k].h_min_m, 0.2) << rj.strokes[k].name;
+}
+
+}  // namespace
+}  // namespace ringsim::cycle
