@@ -34,7 +34,8 @@ TEST_P(ShippedProblem, LoadsAndValidates) {
 INSTANTIATE_TEST_SUITE_P(Problems, ShippedProblem,
                          ::testing::Values("seed_engine_1000rpm", "seed_engine_1500rpm",
                                            "seed_engine_2000rpm", "seed_engine_1500rpm_trace",
-                                           "analytic_parabolic_ring", "optimise_profile"));
+                                           "analytic_parabolic_ring", "optimise_profile",
+                                           "seed_engine_1500rpm_jfo"));
 
 TEST(ShippedProblems, EveryTomlInProblemsIsCovered) {
   int count = 0;
@@ -43,7 +44,7 @@ TEST(ShippedProblems, EveryTomlInProblemsIsCovered) {
       ++count;
       EXPECT_NO_THROW(LoadProblem(entry.path().string())) << entry.path();
     }
-  EXPECT_EQ(count, 6);
+  EXPECT_EQ(count, 7);
 }
 
 TEST(ShippedProblems, SeedValuesInSi) {
