@@ -71,7 +71,14 @@ ConjunctionLoads SolveConjunctionLoads(const ConjunctionModel& model, const Conj
   ConjunctionLoads loads;
   if (model.problem().reynolds.cavitation == reynolds::Cavitation::kJfo) {
     // SPEC §5 mass-conserving cavitation: θ carried in ws.jfo.
-    const reynolds::Jfo1DInput jin{in, c.inlet_film_fraction};
+    // SPEC §8 starved inlet: the liner's layer h_s moves at U, the gap's
+    // Couette flux is (U/2) θ h, so the oil enters with θ = 2 h_s / h.
+    double inlet_fraction = 1.0;
+    if (c.supply_film_m > 0.0) {
+      const int in_face = c.sliding_m_s < 0.0 ? n - 2 : 0;
+      inlet_fraction = std::min(1.0, 2.0 * c.supply_film_m / ws.h_face_m[in_face]);
+    }
+    const reynolds::Jfo1DInput jin{in, inlet_fraction};
     if (predict) reynolds::JfoPredictUniformShift(dh, p_cav, ws.reynolds, ws.jfo);
     loads.reynolds = reynolds::SolveJfo1D(g, model.oil(), model.problem().reynolds, jin, ws.reynolds, ws.jfo);
     const auto& p = ws.reynolds.p_Pa;

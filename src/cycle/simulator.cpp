@@ -115,6 +115,7 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       c.p_combustion_Pa = gs.cylinder_Pa;
       c.p_crankcase_Pa = gs.below_ring_Pa;
       c.temperature_K = LinerTemperature_K(problem, z);
+      if (problem.reynolds.inlet == reynolds::Inlet::kStarved) c.supply_film_m = problem.reynolds.supply_film_m;
       if (opt.squeeze) {
         c.dt_s = dt;
         c.rho_h_old_kg_m2 = prev.rho_h_kg_m2;

@@ -326,7 +326,7 @@ void ReadOil(const Section& o, const cycle::LinerSpec& liner, lubricant::OilSpec
 }
 
 void ReadSolver(const Section& s, reynolds::ReynoldsOptions* r, cycle::CycleOptions* c) {
-  s.CheckKeys({"method", "cavitation", "nodes", "cavitation_pressure_kPa", "tolerance", "max_iterations",
+  s.CheckKeys({"method", "cavitation", "inlet", "supply_film_um", "nodes", "cavitation_pressure_kPa", "tolerance", "max_iterations",
                "sor_relaxation", "sor_tolerance", "sor_max_sweeps", "crank_step_deg", "mode",
                "initial_film_um", "max_cycles", "periodic_tolerance_nm", "load_tolerance",
                "max_balance_iterations"});
@@ -335,6 +335,10 @@ void ReadSolver(const Section& s, reynolds::ReynoldsOptions* r, cycle::CycleOpti
   if (r->cavitation == reynolds::Cavitation::kJfo && r->method != reynolds::Method::kLcp)
     s.Fail(s.Has("cavitation") ? "cavitation" : "method",
            "cavitation = \"jfo\" needs method = \"lcp\" (the SOR baseline solves Swift-Stieber only)");
+  s.ReadEnum("inlet", &r->inlet);
+  s.ReadSi("supply_film_um", detail::kMicro, detail::kPositive, &r->supply_film_m);
+  if (r->inlet == reynolds::Inlet::kStarved && r->cavitation != reynolds::Cavitation::kJfo)
+    s.Fail("inlet", "inlet = \"starved\" needs cavitation = \"jfo\" (a starved inlet is a mass balance)");
   s.ReadInt("nodes", 5, &r->nodes);
   s.ReadSi("cavitation_pressure_kPa", detail::kKilo, detail::kNonNegative, &r->cavitation_pressure_Pa);
   s.ReadSi("tolerance", detail::kSame, kOpenUnit, &r->tolerance);

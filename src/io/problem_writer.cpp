@@ -224,6 +224,8 @@ std::string ToToml(const cycle::Problem& p, const std::string& relative_to) {
   const auto& r = p.reynolds;
   w.Enum("method", r.method);
   w.Enum("cavitation", r.cavitation);
+  w.Enum("inlet", r.inlet);
+  w.Si("supply_film_um", r.supply_film_m, kMicro);
   w.Int("nodes", r.nodes);
   w.Si("cavitation_pressure_kPa", r.cavitation_pressure_Pa, kKilo);
   w.Si("tolerance", r.tolerance, kSame);

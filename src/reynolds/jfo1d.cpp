@@ -103,6 +103,7 @@ void AssembleJfo(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWorkspace
 /// its diagonal is floored (θ is then arbitrary and stays put).
 void LoadStep(int n, double p_cav, const Reynolds1DWorkspace& ws, Jfo1DWorkspace& jws,
               const std::vector<double>& rhs_source) {
+  const auto& pin = jws.p_pin;
   const auto& p = ws.p_Pa;
   const auto& th = jws.theta;
   for (int i = 1; i + 1 < n; ++i) {
@@ -110,7 +111,7 @@ void LoadStep(int n, double p_cav, const Reynolds1DWorkspace& ws, Jfo1DWorkspace
     double rhs = -rhs_source[i];
     auto pinned = [&](int j, bool f, double jp, double jt) {
       if (j < 1 || j > n - 2) return 0.0;
-      return f ? jt * (1.0 - th[j]) : jp * (p_cav - p[j]);
+      return f ? jt * (1.0 - th[j]) : jp * (pin[j] - p[j]);
     };
     rhs -= pinned(i - 1, fl, jws.jp_l[i], jws.jt_l[i]);
     rhs -= pinned(i, fd, jws.jp_d[i], jws.jt_d[i]);
@@ -122,6 +123,23 @@ void LoadStep(int n, double p_cav, const Reynolds1DWorkspace& ws, Jfo1DWorkspace
     jws.t_diag[i] = d;
     jws.t_rhs[i] = rhs;
   }
+}
+
+/// Pressure of each cavitated node: p_cav, except in a starved inlet. There
+/// the gap between the leading edge and the meniscus is partly filled with
+/// the gas of that edge, so the cavitated block that touches the upstream
+/// edge, and the first full node after it (the meniscus may move past it),
+/// sit at the edge pressure p_in (≥ p_cav) instead: the edge gas then
+/// pushes no oil in, and the oil enters only with the supply film.
+void UpdatePinnedPressures(int n, double u, bool starved, double p_in, double p_cav,
+                           Jfo1DWorkspace& jws) {
+  std::fill(jws.p_pin.begin(), jws.p_pin.end(), p_cav);
+  if (!starved) return;
+  const int dir = u >= 0.0 ? 1 : -1;
+  const int first = dir > 0 ? 1 : n - 2, end = dir > 0 ? n - 1 : 0;
+  int i = first;
+  for (; i != end && !jws.full[i]; i += dir) jws.p_pin[i] = p_in;
+  if (i != end) jws.p_pin[i] = p_in;
 }
 
 /// Cold start: the Swift–Stieber solution fixes p and the cavitated set;
@@ -143,7 +161,7 @@ void ColdStart(const Grid1D& g, const lubricant::Lubricant& oil, const ReynoldsO
 
 void Jfo1DWorkspace::Resize(int nodes) {
   if (static_cast<int>(theta.size()) == nodes) return;
-  for (auto* v : {&theta, &residual, &jp_l, &jp_d, &jp_u, &jt_l, &jt_d, &jt_u, &t_lower, &t_diag,
+  for (auto* v : {&theta, &p_pin, &residual, &jp_l, &jp_d, &jp_u, &jt_l, &jt_d, &jt_u, &t_lower, &t_diag,
                   &t_upper, &t_rhs, &dz, &dz_dh})
     v->assign(nodes, 0.0);
   a_face.assign(nodes - 1, 0.0);
@@ -172,6 +190,8 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   ws.p_Pa[0] = p_first;
   ws.p_Pa[n - 1] = p_last;
   jws.full[0] = jws.full[n - 1] = 1;
+  const bool starved = input.inlet_film_fraction < 1.0;
+  const double p_in = u >= 0.0 ? p_first : p_last;
   SetEdgeFilmFractions(n, u, input.inlet_film_fraction, jws);
 
   const bool nonlinear = detail::PressureDependent(oil);
@@ -203,6 +223,7 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
     if (refresh || nonlinear) detail::UpdateProperties(iso, ws);
     refresh = false;
     AssembleJfo(g, in, ws, jws);
+    UpdatePinnedPressures(n, u, starved, p_in, p_cav, jws);
     const double scale = PressureScale(in, p_cav, ws.p_Pa);
     // Natural residuals: mass balance in pressure units on full nodes and in
     // θ on cavitated ones; complementarity violations switch nodes (all at
@@ -213,7 +234,7 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
     for (int i = 1; i + 1 < n; ++i) {
       if (jws.full[i]) {
         r_max = std::max(r_max, std::abs(jws.residual[i]) / (jws.jp_d[i] * scale));
-        if (ws.p_Pa[i] - p_cav < -tol * scale) jws.full[i] = 0, ++switches;
+        if (ws.p_Pa[i] - jws.p_pin[i] < -tol * scale) jws.full[i] = 0, ++switches;
       } else {
         const double d = jws.jt_d[i];
         if (d > 0.0) r_max = std::max(r_max, std::abs(jws.residual[i]) / d);
@@ -228,7 +249,8 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
       s.converged = true;
       break;
     }
-    // Newton step on the current set.
+    // Newton step on the current set (with its pinned pressures).
+    UpdatePinnedPressures(n, u, starved, p_in, p_cav, jws);
     LoadStep(n, p_cav, ws, jws, jws.residual);
     detail::SolveTridiagonal(jws.t_lower, jws.t_diag, jws.t_upper, jws.t_rhs, 1, n - 2, jws.dz);
     for (int i = 1; i + 1 < n; ++i) {
@@ -236,7 +258,7 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
         ws.p_Pa[i] += jws.dz[i];
         jws.theta[i] = 1.0;
       } else {
-        ws.p_Pa[i] = p_cav;
+        ws.p_Pa[i] = jws.p_pin[i];
         jws.theta[i] += jws.dz[i];
       }
     }

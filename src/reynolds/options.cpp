@@ -18,6 +18,11 @@ bool ReynoldsOptions::IsValid(std::string* why) const {
   if (cavitation == Cavitation::kJfo && method != Method::kLcp)
     return validation::Reject(why, "cavitation = \"jfo\": needs method = \"lcp\" (the SOR baseline "
                                    "solves Swift-Stieber only)");
+  if (!(supply_film_m > 0.0) || !std::isfinite(supply_film_m))
+    return validation::RejectField(why, "supply_film_m", supply_film_m, "must be finite and > 0");
+  if (inlet == Inlet::kStarved && cavitation != Cavitation::kJfo)
+    return validation::Reject(why, "inlet = \"starved\": needs cavitation = \"jfo\" (a starved inlet is a "
+                                   "mass balance)");
   if (sor_max_sweeps < 1) return validation::RejectField(why, "sor_max_sweeps", sor_max_sweeps, "must be at least 1");
   return true;
 }

@@ -53,7 +53,10 @@ struct ConjunctionCondition {
   /// Oil content per node at the previous step (dt_s > 0) [kg/m²]: ρh for
   /// Swift–Stieber, ρθh (θ transported) for JFO.
   std::span<const double> rho_h_old_kg_m2;
-  double inlet_film_fraction = 1.0;  ///< JFO: θ of the oil at the leading edge (1 = flooded) [-]
+  /// Starved inlet (JFO): the oil film on the liner ahead of the ring [m];
+  /// 0 = flooded. The simulator passes solver.supply_film_um when
+  /// inlet = "starved" (a film tracked along the liner can replace it).
+  double supply_film_m = 0.0;
 };
 
 /// Loads per unit circumferential length at one h_m.

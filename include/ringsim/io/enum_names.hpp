@@ -96,6 +96,11 @@ struct EnumNames<reynolds::Cavitation> {
       {{E::kSwiftStieber, "swift_stieber"}, {E::kJfo, "jfo"}}};
 };
 template <>
+struct EnumNames<reynolds::Inlet> {
+  using E = reynolds::Inlet;
+  static constexpr std::array<EnumEntry<E>, 2> entries{{{E::kFlooded, "flooded"}, {E::kStarved, "starved"}}};
+};
+template <>
 struct EnumNames<CycleMode> {
   using E = CycleMode;
   static constexpr std::array<EnumEntry<E>, 2> entries{

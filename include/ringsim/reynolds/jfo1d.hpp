@@ -29,7 +29,9 @@ struct Jfo1DInput {
   /// (the transported oil content, not ρh).
   Reynolds1DInput film;
   /// θ of the oil entering at the upstream edge (in the direction of u) [-]:
-  /// 1 = flooded inlet; below 1 a starved supply (film thickness θ·h there).
+  /// 1 = flooded inlet; below 1 a starved supply. Starved, the gap between
+  /// the edge and the inlet meniscus is at the edge's gas pressure, and the
+  /// meniscus position follows from the mass balance.
   double inlet_film_fraction = 1.0;
 };
 
@@ -39,7 +41,10 @@ struct Jfo1DWorkspace {
   void Resize(int nodes);
   bool warm = false;              ///< theta/full hold a usable starting guess
   std::vector<double> theta;      ///< film fraction per node [-]; edges: see SolveJfo1D
-  std::vector<char> full;         ///< 1: full film (θ = 1, p free); 0: cavitated (p = p_cav)
+  std::vector<char> full;         ///< 1: full film (θ = 1, p free); 0: cavitated (p pinned)
+  /// Pressure a cavitated node is pinned at [Pa]: p_cav, or in a starved
+  /// inlet (inlet_film_fraction < 1) the upstream edge's gas pressure.
+  std::vector<double> p_pin;
   std::vector<double> residual;   ///< mass residual R_i of each control volume [kg/(m·s)]
   /// ∂R_i/∂p (jp_*) and ∂R_i/∂θ (jt_*) at the last iterate, on the
   /// tridiagonal pattern: *_l multiplies node i−1, *_d node i, *_u node i+1.

@@ -12,6 +12,13 @@ namespace ringsim::reynolds {
 /// method = kLcp.
 enum class Cavitation { kSwiftStieber, kJfo };
 
+/// Oil supply at the leading edge (SPEC §5, §8). kFlooded: the gap is full
+/// at the edge (the seed's assumption). kStarved: the liner brings a film of
+/// supply_film_m ahead of the ring, entering with θ = 2 h_s / h (the layer
+/// moves at U, the gap's Couette flux is U/2); the inlet meniscus follows
+/// from mass conservation. Needs cavitation = kJfo.
+enum class Inlet { kFlooded, kStarved };
+
 /// kLcp: primal–dual active-set (semismooth Newton) on the tridiagonal
 /// system, with pressure-dependent viscosity/density updated inside the
 /// same iteration. kSor: the seed's projected successive over-relaxation
@@ -22,6 +29,8 @@ struct ReynoldsOptions {
   int nodes = 200;                    ///< grid nodes across the face [-], ≥ 5
   Cavitation cavitation = Cavitation::kSwiftStieber;
   Method method = Method::kLcp;
+  Inlet inlet = Inlet::kFlooded;
+  double supply_film_m = 1e-6;        ///< starved inlet: oil film on the liner ahead of the ring [m], > 0
   double cavitation_pressure_Pa = 101325.0;  ///< p_cav, absolute [Pa]
   /// LCP convergence: the natural residual max|min(p − p_cav, F/A_ii)| is at
   /// most tolerance × the film's pressure scale. (SOR stops on sor_tolerance.)
