@@ -88,7 +88,8 @@ TEST(Cli, ConjunctionJsonKeys) {
 TEST(Cli, CheckAcceptsShippedProblems) {
   for (const char* p : {"seed_engine_1000rpm.toml", "seed_engine_1500rpm.toml",
                         "seed_engine_2000rpm.toml", "seed_engine_1500rpm_trace.toml",
-                        "seed_engine_1500rpm_jfo.toml", "analytic_parabolic_ring.toml"}) {
+                        "seed_engine_1500rpm_jfo.toml", "starved_ring.toml",
+                        "analytic_parabolic_ring.toml"}) {
     const RunResult r = Ringsim("check " + Problem(p), true);
     EXPECT_EQ(r.code, 0) << p << ": " << r.out;
   }

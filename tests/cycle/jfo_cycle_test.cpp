@@ -78,5 +78,20 @@ TEST(JfoCycle, SwiftStieberDoesNotConserveOilAndJfoStaysClose) {
     EXPECT_REL_NEAR(rj.strokes[k].h_min_m, rs.strokes[k].h_min_m, 0.2) << rj.strokes[k].name;
 }
 
+TEST(JfoCycle, StarvedRingStaysPeriodicWithAThinnerFilm) {
+  const Problem starved = Load("starved_ring.toml");
+  ASSERT_EQ(starved.reynolds.inlet, reynolds::Inlet::kStarved);
+  const Problem flooded = Load("seed_engine_1500rpm_jfo.toml");
+  const CycleResult rs = SimulateCycle(starved), rf = SimulateCycle(flooded);
+  EXPECT_EQ(rs.summary.termination, CycleTermination::kPeriodic) << rs.summary.message;
+  EXPECT_LT(rs.summary.oil_balance_error, 1e-6);
+  std::printf("starved ring (0.5 um supply): FMEP %.1f Pa vs flooded %.1f Pa; max film %.3f vs %.3f um\n",
+              rs.summary.fmep_Pa, rf.summary.fmep_Pa, rs.strokes[0].h_max_m * 1e6, rf.strokes[0].h_max_m * 1e6);
+  // Less oil at the inlet: thinner films in the mid-strokes, more friction.
+  for (size_t k = 0; k < rs.strokes.size(); ++k)
+    EXPECT_LT(rs.strokes[k].h_max_m, rf.strokes[k].h_max_m) << rs.strokes[k].name;
+  EXPECT_GT(rs.summary.fmep_Pa, rf.summary.fmep_Pa);
+}
+
 }  // namespace
 }  // namespace ringsim::cycle

@@ -40,5 +40,29 @@ TEST(CavitationInput, JfoNeedsTheLcpMethod) {
   EXPECT_NE(why.find("needs method = \"lcp\""), std::string::npos) << why;
 }
 
+TEST(CavitationInput, StarvedInletKeys) {
+  const auto p = ParseProblem(kMinimal + "[solver]\ncavitation = \"jfo\"\ninlet = \"starved\"\nsupply_film_um = 0.4\n",
+                              "ok.toml", kDataDir);
+  EXPECT_EQ(p.reynolds.inlet, reynolds::Inlet::kStarved);
+  EXPECT_DOUBLE_EQ(p.reynolds.supply_film_m, 0.4e-6);
+  const auto again = ParseProblem(ToToml(p), "again.toml", kDataDir);
+  EXPECT_EQ(again.reynolds.inlet, reynolds::Inlet::kStarved);
+  EXPECT_DOUBLE_EQ(again.reynolds.supply_film_m, 0.4e-6);
+}
+
+TEST(CavitationInput, BadStarvedInletInput) {
+  ExpectRejected(kMinimal + "[solver]\ncavitation = \"jfo\"\ninlet = \"starved\"\nsupply_film_um = -0.5\n", 18,
+                 {"bad.toml:18: solver.supply_film_um: -0.5 must be > 0"});
+  ExpectRejected(kMinimal + "[solver]\ninlet = \"starved\"\n", 16,
+                 {"bad.toml:16: solver.inlet: inlet = \"starved\" needs cavitation = \"jfo\""});
+  ExpectRejected(kMinimal + "[solver]\ninlet = \"dry\"\n", 16,
+                 {"solver.inlet: unknown value \"dry\"; allowed values are \"flooded\", \"starved\""});
+  reynolds::ReynoldsOptions o;
+  o.supply_film_m = 0.0;
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("supply_film_m"), std::string::npos) << why;
+}
+
 }  // namespace
 }  // namespace ringsim::io

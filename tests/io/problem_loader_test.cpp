@@ -35,7 +35,7 @@ INSTANTIATE_TEST_SUITE_P(Problems, ShippedProblem,
                          ::testing::Values("seed_engine_1000rpm", "seed_engine_1500rpm",
                                            "seed_engine_2000rpm", "seed_engine_1500rpm_trace",
                                            "analytic_parabolic_ring", "optimise_profile",
-                                           "seed_engine_1500rpm_jfo"));
+                                           "seed_engine_1500rpm_jfo", "starved_ring"));
 
 TEST(ShippedProblems, EveryTomlInProblemsIsCovered) {
   int count = 0;
@@ -44,7 +44,7 @@ TEST(ShippedProblems, EveryTomlInProblemsIsCovered) {
       ++count;
       EXPECT_NO_THROW(LoadProblem(entry.path().string())) << entry.path();
     }
-  EXPECT_EQ(count, 7);
+  EXPECT_EQ(count, 8);
 }
 
 TEST(ShippedProblems, SeedValuesInSi) {

@@ -223,5 +223,47 @@ TEST(ReynoldsJfo, PocketedSliderDiffersFromSwiftStieberAndConverges) {
   EXPECT_LT(err.back(), 1e-3);
 }
 
+// Starved inlet (SPEC §8). Flooded, this film (h0 = 1 µm) takes in the
+// Couette flux of a gap of ≈ 1.22 µm (the rest of the inlet gap's oil is
+// pushed back by the inlet pressure gradient); a supply above that changes
+// only the back-flow, one below it is all that enters: the meniscus moves
+// into the gap, the pressure builds later, the load at the same h_m falls,
+// and the mass balance still closes. A supply thinner than h0 cannot fill
+// the gap anywhere: no film pressure (only the inlet gas).
+TEST(ReynoldsJfo, StarvedInletCarriesLessLoadAndConservesTheSupply) {
+  const auto oil = IsoviscousOil();
+  const double h0 = 1e-6, u = 5.0;
+  const Film f(kB, 400, RingFilm(h0));
+  double last = INFINITY, flooded = 0.0;
+  for (double oil_um : {0.0, 1.20, 1.15, 1.10, 1.05}) {  // θ_in h at the inlet face; 0: flooded
+    const double theta_in = oil_um > 0.0 ? oil_um * 1e-6 / f.face[0] : 1.0;
+    Jfo1DInput in{f.Input(u, kAmbient), theta_in};
+    in.film.p_combustion_Pa = 3e5;  // gas on the inlet side
+    Reynolds1DWorkspace ws;
+    Jfo1DWorkspace jws;
+    const auto s = SolveJfo1D(f.grid, oil, Options(kAmbient, Cavitation::kJfo), in, ws, jws);
+    ASSERT_TRUE(s.converged) << theta_in;
+    const double w = Load(f.grid, ws.p_Pa, kAmbient);
+    const auto b = ComputeJfoMassBalance(f.grid, in, ws, jws);
+    int meniscus = 1;
+    while (meniscus < f.grid.nodes() - 1 && !jws.full[meniscus]) ++meniscus;
+    std::printf("inlet oil %.2f um (theta %.3f): load %.4e N/m, meniscus at x = %+.4f mm, inflow %.4e kg/(m s), "
+                "balance error %.1e (%d iterations)\n",
+                oil_um, theta_in, w, f.grid.x_m[meniscus] * 1e3, b.inflow_kg_m_s, b.relative_error, s.iterations);
+    EXPECT_LT(b.relative_error, 1e-6);
+    if (theta_in == 1.0) {
+      flooded = w;
+    } else {
+      EXPECT_LT(w, (oil_um == 1.20 ? 0.99 : 1.0) * last);
+      // The supply is all that enters: the Couette flux of the inlet face.
+      EXPECT_REL_NEAR(b.inflow_kg_m_s, u * kRho * f.face[0] * theta_in, 1e-9);
+      EXPECT_GT(f.grid.x_m[meniscus], f.grid.x_m[1]);
+    }
+    last = w;
+  }
+  EXPECT_LT(last, 0.8 * flooded);
+  EXPECT_GT(last, 0.05 * flooded);
+}
+
 }  // namespace
 }  // namespace ringsim::reynolds
