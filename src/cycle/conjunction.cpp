@@ -66,10 +66,31 @@ ConjunctionLoads SolveConjunctionLoads(const ConjunctionModel& model, const Conj
   // extrapolated guess of the next crank step. Not across big jumps (a
   // bisection), where a linear prediction says little.
   const double dh = h_min_m - ws.last_h_min_m;
-  if (ws.last_h_min_m > 0.0 && std::abs(dh) <= 0.25 * ws.last_h_min_m)
-    reynolds::PredictUniformShift(dh, p_cav, ws.reynolds);
+  const bool predict = ws.last_h_min_m > 0.0 && std::abs(dh) <= 0.25 * ws.last_h_min_m;
   ws.last_h_min_m = h_min_m;
   ConjunctionLoads loads;
+  if (model.problem().reynolds.cavitation == reynolds::Cavitation::kJfo) {
+    // SPEC §5 mass-conserving cavitation: θ carried in ws.jfo.
+    // SPEC §8 starved inlet: the liner's layer h_s moves at U, the gap's
+    // Couette flux is (U/2) θ h, so the oil enters with θ = 2 h_s / h.
+    double inlet_fraction = 1.0;
+    if (c.supply_film_m > 0.0) {
+      const int in_face = c.sliding_m_s < 0.0 ? n - 2 : 0;
+      inlet_fraction = std::min(1.0, 2.0 * c.supply_film_m / ws.h_face_m[in_face]);
+    }
+    const reynolds::Jfo1DInput jin{in, inlet_fraction};
+    if (predict) reynolds::JfoPredictUniformShift(dh, p_cav, ws.reynolds, ws.jfo);
+    loads.reynolds = reynolds::SolveJfo1D(g, model.oil(), model.problem().reynolds, jin, ws.reynolds, ws.jfo);
+    const auto& p = ws.reynolds.p_Pa;
+    loads.film_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i]; });
+    loads.film_gauge_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i] - p_cav; });
+    double asperity_slope;
+    model.face_asperity_load().Evaluate(h_min_m, &loads.asperity_N_per_m, &asperity_slope);
+    if (want_slope)
+      loads.slope_N_per_m2 = reynolds::JfoLoadSensitivity(g, jin, ws.reynolds, ws.jfo) + asperity_slope;
+    return loads;
+  }
+  if (predict) reynolds::PredictUniformShift(dh, p_cav, ws.reynolds);
   loads.reynolds = reynolds::SolveReynolds1D(g, model.oil(), model.problem().reynolds, in, ws.reynolds);
   const auto& p = ws.reynolds.p_Pa;
   loads.film_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i]; });
@@ -111,9 +132,11 @@ ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
   // with the film, so friction has no jump when a node changes state (the
   // calibration differentiates it).
   auto& theta = ws.film_fraction;
-  theta.assign(n, 1.0);
+  const bool jfo = model.problem().reynolds.cavitation == reynolds::Cavitation::kJfo;
+  if (jfo) theta = ws.jfo.theta;  // SPEC §5: Couette on the transported θ
+  else theta.assign(n, 1.0);
   double h_r = h[first];
-  for (int i = first;; i += dir) {
+  for (int i = first; !jfo; i += dir) {
     if (rs.cavitated[i]) {
       const int a = i - dir;  // upstream neighbour
       if (i != first && !rs.cavitated[a]) {
@@ -169,6 +192,19 @@ ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
   const auto cb = reynolds::FindCavitationBoundaries(g, MakeInput(c, ws), rs);
   out.x_rupture_m = cb.x_rupture_m;
   out.x_reformation_m = cb.x_reformation_m;
+
+  // The oil left behind (SPEC §8, the supply of the next pass): the layer
+  // that moves on with the liner at U and carries the Couette flux
+  // u θ h = (U/2) θ h of the trailing-edge face, so ½ θ h there. At a
+  // cavitated exit (∂p/∂x = 0) this is the whole outflow over ρ|U|; the
+  // pressure-driven part of a full-film exit is in the oil flow ṁ instead.
+  out.trailing_film_fraction = theta[last];
+  const int out_face = dir > 0 ? n - 2 : 0;
+  out.oil_film_left_m = 0.5 * theta[last] * ws.h_face_m[out_face];
+  out.oil_net_inflow_kg_per_m_s = reynolds::FaceMassFlux(g, rs, 0) - reynolds::FaceMassFlux(g, rs, n - 2);
+  double content = 0.0;
+  for (int i = 1; i + 1 < n; ++i) content += rs.rho_kg_m3[i] * (jfo ? theta[i] : 1.0) * h[i];
+  out.oil_content_kg_per_m = content * dx;
   return out;
 }
 

@@ -334,7 +334,10 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
                                      Reynolds1DWorkspace& ws) {
   FilmLoadResult r;
   const int n = g.nodes();
-  if (opt.method != Method::kLcp || oil.spec().shear_thinning || bal.asperity == nullptr ||
+  // Swift–Stieber only: the JFO film (jfo1d.hpp) has its own unknowns (θ)
+  // and inputs, and goes through the separate iteration on h_m.
+  if (opt.method != Method::kLcp || opt.cavitation != Cavitation::kSwiftStieber ||
+      oil.spec().shear_thinning || bal.asperity == nullptr ||
       !(bal.applied_N_per_m > 0.0)) {
     r.applicable = false;
     return r;

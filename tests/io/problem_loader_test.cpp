@@ -25,7 +25,8 @@ cycle::Problem Parse(const std::string& text) { return ParseProblem(text, "test.
 constexpr const char* kShipped[] = {"seed_engine_1000rpm",       "seed_engine_1500rpm",
                                     "seed_engine_2000rpm",       "seed_engine_1500rpm_trace",
                                     "analytic_parabolic_ring",   "optimise_profile",
-                                    "calibrate_seed_engine"};
+                                    "calibrate_seed_engine",     "seed_engine_1500rpm_jfo",
+                                    "starved_ring"};
 
 class ShippedProblem : public ::testing::TestWithParam<const char*> {};
 

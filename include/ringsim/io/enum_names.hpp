@@ -94,7 +94,13 @@ struct EnumNames<reynolds::Method> {
 template <>
 struct EnumNames<reynolds::Cavitation> {
   using E = reynolds::Cavitation;
-  static constexpr std::array<EnumEntry<E>, 1> entries{{{E::kSwiftStieber, "swift_stieber"}}};
+  static constexpr std::array<EnumEntry<E>, 2> entries{
+      {{E::kSwiftStieber, "swift_stieber"}, {E::kJfo, "jfo"}}};
+};
+template <>
+struct EnumNames<reynolds::Inlet> {
+  using E = reynolds::Inlet;
+  static constexpr std::array<EnumEntry<E>, 2> entries{{{E::kFlooded, "flooded"}, {E::kStarved, "starved"}}};
 };
 template <>
 struct EnumNames<CycleMode> {
