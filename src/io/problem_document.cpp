@@ -21,20 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 toml::table ParseOrThrow(const std::string& text, const std::string& label) {
-#if TOML_EXCEPTIONS
-  try {
-    return toml::parse(text, std::string_view(label));
-  } catch (const toml::parse_error& e) {
-    throw InputError(label, static_cast<int>(e.source().begin.line), "",
-                     "TOML syntax error: " + std::string(e.description()));
-  }
-#else
-  toml::parse_result parsed = toml::parse(text, std::string_view(label));
-  if (!parsed)
-    throw InputError(label, static_cast<int>(parsed.error().source().begin.line), "",
-                     "TOML syntax error: " + std::string(parsed.error().description()));
-  return std::move(parsed).table();
-#endif
+  return detail::ParseToml(text, label);
 }
 
 // Byte offset of (line, column), both 1-based, toml++ counting columns in

@@ -380,21 +380,7 @@ void ReadSolver(const Section& s, reynolds::ReynoldsOptions* r, cycle::CycleOpti
 
 cycle::Problem ParseProblem(std::string_view toml_text, const std::string& file_label,
                             const std::string& base_dir) {
-  toml::table root;
-#if TOML_EXCEPTIONS
-  try {
-    root = toml::parse(toml_text, std::string_view(file_label));
-  } catch (const toml::parse_error& e) {
-    throw InputError(file_label, static_cast<int>(e.source().begin.line), "",
-                     "TOML syntax error: " + std::string(e.description()));
-  }
-#else
-  toml::parse_result parsed = toml::parse(toml_text, std::string_view(file_label));
-  if (!parsed)
-    throw InputError(file_label, static_cast<int>(parsed.error().source().begin.line), "",
-                     "TOML syntax error: " + std::string(parsed.error().description()));
-  root = std::move(parsed).table();
-#endif
+  const toml::table root = detail::ParseToml(toml_text, file_label);
 
   const Document doc{file_label, toml_text};
   const Section top(doc, &root, "", 0);

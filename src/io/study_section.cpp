@@ -8,21 +8,7 @@
 namespace ringsim::io::detail {
 
 toml::table ParseRoot(const ProblemDocument& document) {
-  const std::string& file = document.file_label();
-#if TOML_EXCEPTIONS
-  try {
-    return toml::parse(document.text(), std::string_view(file));
-  } catch (const toml::parse_error& e) {
-    throw InputError(file, static_cast<int>(e.source().begin.line), "",
-                     "TOML syntax error: " + std::string(e.description()));
-  }
-#else
-  toml::parse_result parsed = toml::parse(document.text(), std::string_view(file));
-  if (!parsed)
-    throw InputError(file, static_cast<int>(parsed.error().source().begin.line), "",
-                     "TOML syntax error: " + std::string(parsed.error().description()));
-  return std::move(parsed).table();
-#endif
+  return ParseToml(document.text(), document.file_label());
 }
 
 std::vector<TableEntry> ArrayOfTables(const Document& doc, const Section& parent,

@@ -62,6 +62,23 @@ std::string TomlString(std::string_view s) {
   return out + "\"";
 }
 
+toml::table ParseToml(std::string_view text, const std::string& file_label) {
+#if TOML_EXCEPTIONS
+  try {
+    return toml::parse(text, std::string_view(file_label));
+  } catch (const toml::parse_error& e) {
+    throw InputError(file_label, static_cast<int>(e.source().begin.line), "",
+                     "TOML syntax error: " + std::string(e.description()));
+  }
+#else
+  toml::parse_result parsed = toml::parse(text, std::string_view(file_label));
+  if (!parsed)
+    throw InputError(file_label, static_cast<int>(parsed.error().source().begin.line), "",
+                     "TOML syntax error: " + std::string(parsed.error().description()));
+  return std::move(parsed).table();
+#endif
+}
+
 std::string FormatNumber(double value) {
   char buf[64];
   const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, value);

@@ -16,6 +16,9 @@
 
 namespace ringsim::io::detail {
 
+/// Parses TOML text; a syntax error is an InputError at its line, named by `file_label`.
+toml::table ParseToml(std::string_view text, const std::string& file_label);
+
 /// Shortest text that reads back to the same double ("0.5", "1e-10", "44.45").
 std::string FormatNumber(double value);
 /// A computed number for messages, 6 significant digits ("44.45", "0.001").

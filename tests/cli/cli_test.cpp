@@ -1,11 +1,9 @@
 // The ringsim program end to end: exit codes, JSON keys, files written,
 // and the file:line: key: reason form of input errors.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
-#include <cstdio>
+#include "cli_run.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -15,32 +13,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int code;
-  std::string out;  // stdout and stderr, in that order when redirected
-};
+using RunResult = ringsim::testing::CliResult;
 
 RunResult Ringsim(const std::string& args, bool merge_stderr = false) {
-  const std::string cmd =
-      std::string(RINGSIM_CLI_PATH) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+  return ringsim::testing::RunCli(args, merge_stderr);
 }
 
 std::string Problem(const std::string& name) {
   return std::string(RINGSIM_PROBLEMS_DIR) + "/" + name;
 }
 
-fs::path TempDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("ringsim_cli_" + name + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
+fs::path TempDir(const std::string& name) { return ringsim::testing::FreshTempDir("cli_" + name); }
 
 TEST(Cli, SimulateJsonHasTheDocumentedKeysAndWritesBothFiles) {
   const fs::path dir = TempDir("simulate");

@@ -1,11 +1,9 @@
 // `ringsim optimise` end to end on the shipped problem: JSON keys, files,
 // the optimum re-simulated from optimum.toml; bad sections write nothing.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
-#include <cstdio>
+#include "cli_run.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -19,27 +17,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code;
-  std::string out;
-};
+using CliRun = ringsim::testing::CliResult;
 
-CliRun Ringsim(const std::string& args) {
-  const std::string cmd = std::string(RINGSIM_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+CliRun Ringsim(const std::string& args) { return ringsim::testing::RunCli(args, true); }
 
-fs::path TempDir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("ringsim_opt_" + name + std::to_string(::getpid()));
-  fs::remove_all(d);
-  return d;
-}
+fs::path TempDir(const std::string& name) { return ringsim::testing::FreshTempDir("opt_" + name); }
 
 TEST(CliOptimise, ShippedProblemOptimumSatisfiesEveryConstraintWhenResimulated) {
   const fs::path dir = TempDir("shipped");
