@@ -57,4 +57,14 @@ struct SynthesizeArgs {
 };
 int RunSynthesize(const SynthesizeArgs& args);
 
+/// `ringsim section`: cross-section FE of the ring ([section] of the problem).
+struct SectionArgs {
+  std::string problem;
+  double crank_deg = -1.0;  ///< < 0: [section] crank_deg
+  std::string out_dir;      ///< "" → out/<problem name>_section
+  bool json = false;
+  bool quiet = false;
+};
+int RunSection(const SectionArgs& args);
+
 }  // namespace ringsim::cli

@@ -55,7 +55,16 @@ int main(int argc, char** argv) {
   synthesize->add_option("--set", syn.set, "Override a problem key, PATH=VALUE (a TOML value, e.g. engine.speed_rpm=1000); repeatable");
   for (int i = 0; i < argc; ++i) syn.command_line += (i ? " " : "") + std::string(i ? argv[i] : "ringsim");
 
+  ringsim::cli::SectionArgs sec;
+  auto* section = app.add_subcommand("section", "Cross-section FE of the coated ring at one crank angle ([section]); write section.vtu, section.json");
+  section->add_option("problem", sec.problem, "Problem file (TOML); [section] optional (defaults)")->required();
+  section->add_option("--crank-deg", sec.crank_deg, "Crank angle of the simulated loads [deg] (default: [section] crank_deg)")->check(CLI::Range(0.0, 720.0));
+  section->add_option("-o,--output", sec.out_dir, "Output folder (default out/<problem name>_section)");
+  section->add_flag("--json", sec.json, "Print section.json on stdout");
+  section->add_flag("-q,--quiet", sec.quiet, "No progress on stderr");
+
   CLI11_PARSE(app, argc, argv);
+  if (section->parsed()) return ringsim::cli::RunSection(sec);
   if (calibrate->parsed()) return ringsim::cli::RunCalibrate(cal);
   if (synthesize->parsed()) return ringsim::cli::RunSynthesize(syn);
   if (simulate->parsed()) return ringsim::cli::RunSimulate(sim);
