@@ -25,7 +25,7 @@ cycle::Problem Parse(const std::string& text) { return ParseProblem(text, "test.
 constexpr const char* kShipped[] = {"seed_engine_1000rpm",       "seed_engine_1500rpm",
                                     "seed_engine_2000rpm",       "seed_engine_1500rpm_trace",
                                     "analytic_parabolic_ring",   "optimise_profile",
-                                    "calibrate_seed_engine"};
+                                    "calibrate_seed_engine",     "coated_ring_section"};
 
 class ShippedProblem : public ::testing::TestWithParam<const char*> {};
 

@@ -1,0 +1,56 @@
+// `ringsim section` on the shipped coated-ring problem: exit code, JSON keys,
+// output files; and a bad file gives exit code 2 with `file:line: key: reason`.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "../cli/cli_run.hpp"
+
+namespace ringsim {
+namespace {
+
+using testing::FreshTempDir;
+using testing::RunCli;
+const std::string kProblems = RINGSIM_PROBLEMS_DIR;
+
+TEST(SectionCli, ShippedProblemWritesJsonAndVtu) {
+  const auto dir = FreshTempDir("section_cli");
+  const auto r = RunCli("section " + kProblems + "/coated_ring_section.toml --crank-deg 300 -q --json -o " + dir.string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"von_mises_max_Pa", "von_mises_max_location_m", "shear_max_Pa",
+                          "interface_displacement_max_m", "elements", "nodes"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["elements"].get<int>(), 28 * 24);
+  EXPECT_EQ(j["loads"]["crank_deg"].get<double>(), 300.0);
+  EXPECT_GT(j["von_mises_max_Pa"].get<double>(), 0.0);
+  EXPECT_EQ(j["von_mises_max_location_m"].size(), 2u);
+  // The film pressure re-solved at the step carries the cycle's film load.
+  EXPECT_NEAR(j["loads"]["film_N_per_m"].get<double>(), j["loads"]["cycle_film_N_per_m"].get<double>(),
+              0.02 * j["loads"]["cycle_film_N_per_m"].get<double>());
+  for (const char* f : {"section.vtu", "section.json", "section_nodes.csv", "section_interface.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SectionCli, BadSectionIsAnInputError) {
+  const auto dir = FreshTempDir("section_bad");
+  std::filesystem::create_directories(dir);
+  std::ifstream in(kProblems + "/coated_ring_section.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text.replace(text.find("coating_thickness_um = 50.0"), 27, "coating_thickness_um = 4000");
+  const auto file = dir / "bad.toml";
+  std::ofstream(file) << text;
+  const auto r = RunCli("section " + file.string() + " -q -o " + (dir / "out").string(), true);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("bad.toml:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(": section.coating_thickness_um: 4000 must be less than the ring's radial width"),
+            std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace ringsim
