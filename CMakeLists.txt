@@ -53,6 +53,17 @@ target_link_libraries(ringsim_core
   PUBLIC Eigen3::Eigen ringsim_warnings
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Ceres::ceres ${RINGSIM_NLOPT_TARGET})
 
+# CHOLMOD (Debian libsuitesparse-dev, which Ceres already pulls in) for the
+# cross-section FE's sparse solve; without it the section module falls back
+# to Eigen's SimplicialLDLT (same answers, slower on large meshes).
+find_path(RINGSIM_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(RINGSIM_CHOLMOD_LIBRARY cholmod)
+if(RINGSIM_CHOLMOD_INCLUDE_DIR AND RINGSIM_CHOLMOD_LIBRARY)
+  target_include_directories(ringsim_core PRIVATE ${RINGSIM_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(ringsim_core PRIVATE ${RINGSIM_CHOLMOD_LIBRARY})
+  target_compile_definitions(ringsim_core PRIVATE RINGSIM_HAVE_CHOLMOD)
+endif()
+
 # The command-line program: a thin user of the library.
 file(GLOB RINGSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(ringsim ${RINGSIM_CLI_SOURCES})

@@ -106,16 +106,48 @@ bool ElementStiffness(ElementType type, const std::array<Node, 8>& x, const Matr
   const int ng = type == ElementType::kQuad8 ? 3 : 2;
   const double *gp, *gw;
   GaussRule(ng, &gp, &gw);
-  const int nd = 2 * NodesPerElement(type);
+  const int npe = NodesPerElement(type);
+  // Isotropic D (Eq. S2): c11 = λ + 2μ, c12 = λ, μ. The 2 × 2 block of the
+  // node pair (a, b) of Bᵀ D B written out, B's zeros skipped (Eq. S4).
+  const double c11 = D(0, 0), c12 = D(0, 1), mu = D(3, 3);
   K->setZero();
-  for (int a = 0; a < ng; ++a)
-    for (int b = 0; b < ng; ++b) {
-      const BPoint p = EvaluateB(type, x, gp[a], gp[b]);
-      if (!(p.det_j > 0.0)) return false;
-      const auto B = p.B.leftCols(nd);
-      // Eq. S4, per radian: dV = r dr dz.
-      K->topLeftCorner(nd, nd).noalias() += (gw[a] * gw[b] * p.det_j * p.r) * (B.transpose() * D * B);
+  for (int ga = 0; ga < ng; ++ga)
+    for (int gb = 0; gb < ng; ++gb) {
+      const Shape s = EvaluateShape(type, gp[ga], gp[gb]);
+      double r = 0, j11 = 0, j12 = 0, j21 = 0, j22 = 0;
+      for (int k = 0; k < npe; ++k) {
+        r += s.N[k] * x[k].r;
+        j11 += s.dxi[k] * x[k].r;
+        j12 += s.dxi[k] * x[k].z;
+        j21 += s.deta[k] * x[k].r;
+        j22 += s.deta[k] * x[k].z;
+      }
+      const double det = j11 * j22 - j12 * j21;
+      if (!(det > 0.0) || !(r > 0.0)) return false;
+      const double inv = 1.0 / det, w = gw[ga] * gw[gb] * det * r;
+      double dr[8], dz[8], nr[8];
+      for (int k = 0; k < npe; ++k) {
+        dr[k] = inv * (j22 * s.dxi[k] - j12 * s.deta[k]);
+        dz[k] = inv * (-j21 * s.dxi[k] + j11 * s.deta[k]);
+        nr[k] = s.N[k] / r;
+      }
+      for (int b = 0; b < npe; ++b) {
+        // D B_b for the u and w columns of node b.
+        const double u0 = c11 * dr[b] + c12 * nr[b], u1 = c12 * (dr[b] + nr[b]), u2 = c12 * dr[b] + c11 * nr[b];
+        const double u3 = mu * dz[b];
+        const double w0 = c12 * dz[b], w1 = c11 * dz[b], w3 = mu * dr[b];
+        for (int a = b; a < npe; ++a) {
+          (*K)(2 * a, 2 * b) += w * (dr[a] * u0 + nr[a] * u2 + dz[a] * u3);
+          (*K)(2 * a + 1, 2 * b) += w * (dz[a] * u1 + dr[a] * u3);
+          (*K)(2 * a, 2 * b + 1) += w * (dr[a] * w0 + nr[a] * w0 + dz[a] * w3);
+          (*K)(2 * a + 1, 2 * b + 1) += w * (dz[a] * w1 + dr[a] * w3);
+        }
+      }
     }
+  for (int b = 0; b < npe; ++b)
+    for (int a = b + 1; a < npe; ++a)
+      for (int i = 0; i < 2; ++i)
+        for (int j = 0; j < 2; ++j) (*K)(2 * b + j, 2 * a + i) = (*K)(2 * a + i, 2 * b + j);
   return true;
 }
 

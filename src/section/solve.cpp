@@ -1,6 +1,5 @@
 // Loads, supports and the linear solve of the section (docs/theory.md,
 // "Cross-section FE": Eqs. S5–S7).
-#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,6 +8,7 @@
 
 #include "element.hpp"
 #include "recover.hpp"
+#include "spd_solve.hpp"
 #include "ringsim/common/input_error.hpp"
 #include "ringsim/section/section.hpp"
 
@@ -140,32 +140,32 @@ SectionResult SolveSection(const SectionModel& model, const SectionLoads& loads,
     int nf = 0;
     for (int i = 0; i < n; ++i)
       if (!h[i]) map[i] = nf++;
-    // Eq. S6: K_ff u_f = f_f − K_fc u_c.
+    // Eq. S6: K_ff u_f = f_f − K_fc u_c, from the stored lower triangle
+    // (the free-dof map is increasing, so K_ff fills column by column).
     Eigen::VectorXd rhs(nf);
     for (int i = 0; i < n; ++i)
       if (map[i] >= 0) rhs[map[i]] = f[i];
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(K.nonZeros());
-    for (int j = 0; j < K.outerSize(); ++j)
+    Eigen::SparseMatrix<double> Kff(nf, nf);
+    Kff.reserve(K.nonZeros());
+    for (int j = 0; j < n; ++j) {
+      if (map[j] >= 0) Kff.startVec(map[j]);
       for (Eigen::SparseMatrix<double>::InnerIterator it(K, j); it; ++it) {
         const int i = static_cast<int>(it.row());
-        if (map[i] < 0) continue;
-        if (map[j] >= 0) {
-          if (i >= j) t.emplace_back(map[i], map[j], it.value());
-        } else if (value[j] != 0.0) {
+        if (map[i] >= 0 && map[j] >= 0)
+          Kff.insertBack(map[i], map[j]) = it.value();
+        else if (map[i] >= 0 && value[j] != 0.0)
           rhs[map[i]] -= it.value() * value[j];
-        }
+        else if (map[j] >= 0 && i != j && value[i] != 0.0)
+          rhs[map[j]] -= it.value() * value[i];
       }
-    Eigen::SparseMatrix<double> Kff(nf, nf);
-    Kff.setFromTriplets(t.begin(), t.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(Kff);
-    if (ldlt.info() != Eigen::Success) throw SolverError("section: the stiffness factorisation failed");
-    const Eigen::VectorXd uf = ldlt.solve(rhs);
+    }
+    Kff.finalize();
+    const Eigen::VectorXd uf = detail::SolveSpd(Kff, rhs);
     for (int i = 0; i < n; ++i) u[i] = map[i] >= 0 ? uf[map[i]] : (h[i] ? value[i] : 0.0);
     sum.free_dofs = nf;
     sum.contact_iterations = pass;
     // Eq. S7: reactions R = K u − f (zero on free dofs up to round-off).
-    reaction = K * u - f;
+    reaction = K.selfadjointView<Eigen::Lower>() * u - f;
     double res2 = 0.0;
     for (int i = 0; i < n; ++i)
       if (map[i] >= 0) res2 += reaction[i] * reaction[i];

@@ -189,6 +189,7 @@ class SectionModel {
 
   const Mesh& mesh() const { return mesh_; }
   const std::vector<Material>& materials() const { return materials_; }
+  /// The lower triangle of the stiffness per radian (dofs u_r, u_z per node) [N/m].
   const Eigen::SparseMatrix<double>& stiffness() const { return K_; }
   int interface_column() const { return interface_column_; }
   double assemble_s() const { return assemble_s_; }
