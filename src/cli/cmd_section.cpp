@@ -52,9 +52,9 @@ int RunSection(const SectionArgs& args) {
       const cycle::RunningFaceState f = cycle::RunningFaceAt(problem, cycle, crank);
       g.top_Pa = g.back_Pa = f.cylinder_Pa;  // SPEC §2: p_c above and behind the ring
       g.below_Pa = f.below_ring_Pa;
-      // x runs from the combustion-side (top) edge: z = b − x.
+      // x runs from the combustion-side (top) edge at x_m.front(): z = b − (x − x_front).
       for (std::size_t i = f.x_m.size(); i-- > 0;) {
-        g.running_z_m.push_back(b - f.x_m[i]);
+        g.running_z_m.push_back(b - (f.x_m[i] - f.x_m.front()));
         g.running_Pa.push_back(f.film_Pa[i] + f.asperity_Pa[i]);
       }
       loads["source"] = "simulated";
@@ -104,6 +104,8 @@ int RunSection(const SectionArgs& args) {
     j["interface_normal_stress_max_Pa"] = r.interface_normal_max.value;
     j["interface_shear_stress_max_Pa"] = r.interface_shear_max.value;
     j["support_force_N"] = r.support_force_N_per_rad * 2.0 * M_PI;
+    j["applied_force_r_N"] = r.applied_force_r_N_per_rad * 2.0 * M_PI;
+    j["applied_force_z_N"] = r.applied_force_z_N_per_rad * 2.0 * M_PI;
     j["loads"] = loads;
     j["free_dofs"] = s.free_dofs;
     j["contact_iterations"] = s.contact_iterations;

@@ -207,6 +207,8 @@ SectionResult SolveSection(const SectionModel& model, const SectionLoads& loads,
     res.reaction_r_N[k] = reaction[2 * k];
     res.reaction_z_N[k] = reaction[2 * k + 1];
     res.support_force_N_per_rad += reaction[2 * k + 1];
+    res.applied_force_r_N_per_rad += f[2 * k];
+    res.applied_force_z_N_per_rad += f[2 * k + 1];
   }
   detail::Recover(model, res);
   sum.recover_s = Seconds(tr);

@@ -2,6 +2,7 @@
 // output files; and a bad file gives exit code 2 with `file:line: key: reason`.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -30,6 +31,13 @@ TEST(SectionCli, ShippedProblemWritesJsonAndVtu) {
   // The film pressure re-solved at the step carries the cycle's film load.
   EXPECT_NEAR(j["loads"]["film_N_per_m"].get<double>(), j["loads"]["cycle_film_N_per_m"].get<double>(),
               0.02 * j["loads"]["cycle_film_N_per_m"].get<double>());
+  // The running-face film balances the gas and tension behind the ring per
+  // unit length (SPEC §7); in the section only the radius factor r_in/r_out
+  // of the back face is left: a net radial force ≪ either face's.
+  const double back = (j["loads"]["cylinder_Pa"].get<double>() - j["loads"]["below_ring_Pa"].get<double>()) * 1.2e-3 *
+                          2 * M_PI * 41.32e-3 +
+                      j["loads"]["elastic_pressure_Pa"].get<double>() * 1.2e-3 * 2 * M_PI * 44.52e-3;
+  EXPECT_LT(std::abs(j["applied_force_r_N"].get<double>()), 0.1 * back) << j["applied_force_r_N"];
   for (const char* f : {"section.vtu", "section.json", "section_nodes.csv", "section_interface.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
   std::filesystem::remove_all(dir);

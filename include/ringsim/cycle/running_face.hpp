@@ -17,7 +17,9 @@ struct RunningFaceState {
   double cylinder_Pa = 0.0;        ///< p_c, above and behind the ring [Pa]
   double below_ring_Pa = 0.0;      ///< p_l [Pa]
   double elastic_pressure_Pa = 0.0;  ///< p_e = 2F_t/(D b) [Pa]
-  std::vector<double> x_m;         ///< face positions from the combustion-side edge [m]
+  /// Conjunction grid positions across the face, combustion-side edge
+  /// first: −b/2 … b/2 (the axial coordinate from the top is x − x_m.front()) [m].
+  std::vector<double> x_m;
   std::vector<double> film_Pa;     ///< film pressure, absolute [Pa]
   std::vector<double> asperity_Pa; ///< Greenwood–Tripp asperity pressure [Pa]
   double film_N_per_m = 0.0;       ///< ∫ p dx re-solved here [N/m]

@@ -175,6 +175,8 @@ struct SectionResult {
   Extremum interface_shear_max;         ///< |τ_rz| on the interface [Pa]
   std::vector<InterfacePoint> interface;  ///< bottom to top; empty when uncoated
   double support_force_N_per_rad = 0.0;   ///< Σ reaction_z [N/rad]
+  double applied_force_r_N_per_rad = 0.0; ///< Σ of the radial face loads (+ outward) [N/rad]
+  double applied_force_z_N_per_rad = 0.0; ///< Σ of the axial face loads [N/rad]
   SectionSummary summary;
 };
 
