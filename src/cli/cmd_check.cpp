@@ -1,5 +1,5 @@
 // `ringsim check PROBLEM`: validate a problem file, and its study sections
-// ([calibration], [optimisation]) when it has them, without running anything.
+// ([calibration], [optimisation]) and [section] when it has them, without running anything.
 #include <cstdio>
 #include <string>
 
@@ -9,6 +9,7 @@
 #include "ringsim/io/optimisation_section.hpp"
 #include "ringsim/io/problem_document.hpp"
 #include "ringsim/io/problem_loader.hpp"
+#include "ringsim/io/section_setup.hpp"
 
 namespace ringsim::cli {
 
@@ -28,6 +29,13 @@ int RunCheck(const std::string& path, bool quiet) {
       const inverse::DesignStudy study = io::ReadOptimisationSection(document);
       studies += ", [optimisation]: " + std::to_string(study.variables.size()) + " variables, " +
                  std::to_string(study.points.size()) + " operating points";
+    }
+    if (document.Has("section")) {
+      const io::SectionSetup setup = io::ReadSectionSetup(document, problem);
+      const auto& m = setup.spec.mesh;
+      studies += ", [section]: " +
+                 std::to_string(m.axial_elements * (m.radial_elements_core + (setup.spec.geometry.coating_thickness_m > 0.0 ? m.radial_elements_coating : 0))) + " " +
+                 std::string(io::ToString(m.element)) + " elements";
     }
     if (!quiet) std::printf("%s: valid (problem '%s'%s)\n", path.c_str(), problem.name.c_str(), studies.c_str());
     return 0;
