@@ -40,6 +40,14 @@ TEST(SectionCli, ShippedProblemWritesJsonAndVtu) {
   EXPECT_LT(std::abs(j["applied_force_r_N"].get<double>()), 0.1 * back) << j["applied_force_r_N"];
   for (const char* f : {"section.vtu", "section.json", "section_nodes.csv", "section_interface.csv"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  // The VTU header names the mesh sizes; one quadratic-quad type per cell.
+  std::ifstream vtu(dir / "section.vtu");
+  const std::string xml((std::istreambuf_iterator<char>(vtu)), {});
+  EXPECT_NE(xml.find("NumberOfPoints=\"" + std::to_string(j["nodes"].get<int>()) + "\" NumberOfCells=\"" +
+                     std::to_string(j["elements"].get<int>()) + "\""),
+            std::string::npos);
+  EXPECT_NE(xml.find("Name=\"von_mises_Pa\""), std::string::npos);
+  EXPECT_NE(xml.find("</VTKFile>"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
