@@ -56,7 +56,9 @@ std::string Trimmed(std::string_view s) {
 bool IsHeaderOf(const std::string& text, std::size_t offset, std::string_view name) {
   std::string line = text.substr(offset, LineEnd(text, offset) - offset);
   if (const auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-  return Trimmed(line) == "[" + std::string(name) + "]";
+  const std::string trimmed = Trimmed(line);  // compared in place: no temporaries
+  return trimmed.size() == name.size() + 2 && trimmed.front() == '[' && trimmed.back() == ']' &&
+         std::string_view(trimmed).substr(1, name.size()) == name;
 }
 
 std::pair<std::string, std::string> SplitPath(std::string_view path) {

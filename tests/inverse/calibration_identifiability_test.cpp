@@ -29,7 +29,9 @@ CalibrationTrace RigTrace(double speed_rpm, double liner_C, std::uint64_t seed) 
   doc.SetNumber("liner.temperature_tdc_C", liner_C);
   doc.SetNumber("liner.temperature_bdc_C", liner_C);
   CalibrationTrace t = TwinTrace(doc, 0.2, seed);
-  t.name += "_" + std::to_string(static_cast<int>(liner_C)) + "C";
+  t.name += '_';  // built by appending: GCC 12 warns (-Wrestrict) on "lit" + string&&
+  t.name += std::to_string(static_cast<int>(liner_C));
+  t.name += 'C';
   return t;
 }
 
