@@ -1,0 +1,159 @@
+// SPEC §5: finite-volume assembly of the 2D Reynolds equation (seed Eq. 18
+// with the ∂y term, y = Rφ). Each row is the negated mass balance of the
+// control volume dx × dy divided by dy:
+//   F = [k_{i−½}(p − p_W) + k_{i+½}(p − p_E)]/dx
+//     + (dx/dy²)[k_{j−½}(p − p_S) + k_{j+½}(p − p_N)] + (C_{i+½} − C_{i−½}),
+// k = ½(ρ/η|_a + ρ/η|_b) h³/12 at a face, C = u ½(ρ_a + ρ_b) h the Couette
+// flux; with a uniform film the ∂y terms vanish and the rows are the 1D
+// solver's (assembly.cpp).
+#include "assembly2d.hpp"
+
+#include <cmath>
+
+namespace ringsim::reynolds::detail {
+
+void Prepare2D(const Grid2D& g, Reynolds2DWorkspace& ws) {
+  const int nx = g.nx(), nphi = g.nphi(), n = g.size();
+  if (ws.impl && ws.impl->nx == nx && ws.impl->nphi == nphi && ws.impl->gap_column == g.gap_column)
+    return;
+  ws.impl = std::make_unique<Reynolds2DWorkspace::Impl>();  // new grid: new numbering and analysis
+  auto& s = *ws.impl;
+  s.nx = nx;
+  s.nphi = nphi;
+  s.gap_column = g.gap_column;
+  ws.warm = false;
+  ws.p_Pa.assign(n, 0.0);
+  ws.rho_kg_m3.assign(n, 0.0);
+  ws.eta_Pa_s.assign(n, 0.0);
+  ws.cavitated.assign(n, 0);
+  for (auto* v : {&s.thinning, &s.drho_dp, &s.m, &s.dm_dp, &s.h_y, &s.k_y}) v->assign(n, 0.0);
+  for (auto* v : {&s.h_x, &s.k_x, &s.couette_x}) v->assign((nx - 1) * nphi, 0.0);
+  s.unknown_of.assign(n, -1);
+  for (int j = 0; j < nphi; ++j) {
+    if (g.gap_column[j]) continue;
+    for (int i = 1; i + 1 < nx; ++i) {
+      s.unknown_of[g.Index(i, j)] = static_cast<int>(s.node_of.size());
+      s.node_of.push_back(g.Index(i, j));
+    }
+  }
+  const int m = static_cast<int>(s.node_of.size());
+  for (auto* v : {&s.residual, &s.a_diag, &s.j_c, &s.j_w, &s.j_e, &s.j_s, &s.j_n, &s.p_prev})
+    v->assign(m, 0.0);
+  // Pattern: the 5-point stencil among unknowns (periodic in φ).
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(5 * m);
+  auto neighbour = [&](int r, int di, int dj) {
+    const int node = s.node_of[r];
+    const int i = node % nx + di, j = ((node / nx + dj) % nphi + nphi) % nphi;
+    return s.unknown_of[g.Index(i, j)];
+  };
+  for (int r = 0; r < m; ++r) {
+    t.emplace_back(r, r, 1.0);
+    for (auto [di, dj] : {std::pair{-1, 0}, {1, 0}, {0, -1}, {0, 1}}) {
+      const int c = neighbour(r, di, dj);
+      if (c >= 0) t.emplace_back(r, c, 0.0);
+    }
+  }
+  s.matrix.resize(m, m);
+  s.matrix.setFromTriplets(t.begin(), t.end());
+  s.matrix.makeCompressed();
+  const double* base = s.matrix.valuePtr();
+  auto pos = [&](int r, int c) { return c < 0 ? -1 : static_cast<int>(&s.matrix.coeffRef(r, c) - base); };
+  for (auto* v : {&s.pos_c, &s.pos_w, &s.pos_e, &s.pos_s, &s.pos_n}) v->assign(m, -1);
+  for (int r = 0; r < m; ++r) {
+    s.pos_c[r] = pos(r, r);
+    s.pos_w[r] = pos(r, neighbour(r, -1, 0));
+    s.pos_e[r] = pos(r, neighbour(r, 1, 0));
+    s.pos_s[r] = pos(r, neighbour(r, 0, -1));
+    s.pos_n[r] = pos(r, neighbour(r, 0, 1));
+  }
+  s.rhs.setZero(m);
+  s.step.setZero(m);
+}
+
+void UpdateProperties2D(const lubricant::Lubricant& oil, const lubricant::IsothermalOil& iso,
+                        const Reynolds2DInput& in, bool first, Reynolds2DWorkspace& ws) {
+  auto& s = *ws.impl;
+  const int n = static_cast<int>(ws.p_Pa.size());
+  const bool thin = oil.spec().shear_thinning;
+  const double rate = std::abs(in.sliding_m_s);
+  for (int k = 0; k < n; ++k) {
+    if (first) s.thinning[k] = thin ? oil.ShearThinned_Pa_s(1.0, rate / in.h_node_m[k]) : 1.0;
+    double mu1, dlneta, rho, drho;
+    iso.Viscosity(ws.p_Pa[k], &mu1, &dlneta);
+    iso.Density(ws.p_Pa[k], &rho, &drho);
+    const double eta = mu1 * s.thinning[k];
+    ws.eta_Pa_s[k] = eta;
+    ws.rho_kg_m3[k] = rho;
+    s.drho_dp[k] = drho;
+    s.m[k] = rho / eta;
+    s.dm_dp[k] = (drho - rho * dlneta) / eta;  // d(ρ/η)/dp
+  }
+}
+
+void Assemble2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspace& ws, bool jacobian) {
+  auto& s = *ws.impl;
+  const int nx = g.nx(), nphi = g.nphi();
+  const double dx = g.x.dx_m, inv_dx = 1.0 / dx;
+  const double cy = dx / (g.dy_m * g.dy_m);  // φ-face weight relative to x-faces
+  const double u = in.entrainment_m_s;
+  const double* h = in.h_node_m.data();
+  const double* rho = ws.rho_kg_m3.data();
+  const double* m = s.m.data();
+  for (int j = 0; j < nphi; ++j) {
+    const int jn = (j + 1) % nphi;
+    for (int i = 0; i + 1 < nx; ++i) {
+      const int f = j * (nx - 1) + i, a = g.Index(i, j), b = a + 1;
+      const double hf = in.h_xface_m.empty() ? 0.5 * (h[a] + h[b]) : in.h_xface_m[f];
+      s.h_x[f] = hf;
+      s.k_x[f] = 0.5 * (m[a] + m[b]) * (hf * hf * hf / 12.0);
+      s.couette_x[f] = u * 0.5 * (rho[a] + rho[b]) * hf;
+    }
+    for (int i = 0; i < nx; ++i) {
+      const int a = g.Index(i, j), b = g.Index(i, jn);
+      const double hf = 0.5 * (h[a] + h[b]);
+      s.h_y[a] = hf;
+      s.k_y[a] = 0.5 * (m[a] + m[b]) * (hf * hf * hf / 12.0);
+    }
+  }
+  const double* p = ws.p_Pa.data();
+  const int nu = static_cast<int>(s.node_of.size());
+  for (int r = 0; r < nu; ++r) {
+    const int node = s.node_of[r];
+    const int i = node % nx, j = node / nx;
+    const int js = (j + nphi - 1) % nphi, jn = (j + 1) % nphi;
+    const int W = node - 1, E = node + 1, S = g.Index(i, js), N = g.Index(i, jn);
+    const int fw = j * (nx - 1) + i - 1, fe = fw + 1;  // x-faces i−½, i+½
+    const int fs = S, fn = node;                      // φ-faces j−½, j+½ (indexed by their lower node)
+    const double kw = s.k_x[fw] * inv_dx, ke = s.k_x[fe] * inv_dx;
+    const double ks = s.k_y[fs] * cy, kn = s.k_y[fn] * cy;
+    const double diag = kw + ke + ks + kn;
+    s.a_diag[r] = diag;
+    s.residual[r] = kw * (p[node] - p[W]) + ke * (p[node] - p[E]) + ks * (p[node] - p[S]) +
+                    kn * (p[node] - p[N]) + (s.couette_x[fe] - s.couette_x[fw]);
+    double jc = diag, jw = -kw, je = -ke, js_ = -ks, jn_ = -kn;
+    if (jacobian) {
+      // ∂/∂p of k through ρ/η of both face nodes, ∂/∂p of C through ρ.
+      const double* dm = s.dm_dp.data();
+      const double* drho = s.drho_dp.data();
+      auto half_h3 = [](double hf) { return hf * hf * hf / 24.0; };
+      const double gw = half_h3(s.h_x[fw]) * (p[node] - p[W]) * inv_dx;
+      const double ge = half_h3(s.h_x[fe]) * (p[node] - p[E]) * inv_dx;
+      const double gs = half_h3(s.h_y[fs]) * (p[node] - p[S]) * cy;
+      const double gn = half_h3(s.h_y[fn]) * (p[node] - p[N]) * cy;
+      const double hw = s.h_x[fw], he = s.h_x[fe];
+      jc += dm[node] * (gw + ge + gs + gn) + 0.5 * u * drho[node] * (he - hw);
+      jw += dm[W] * gw - 0.5 * u * drho[W] * hw;
+      je += dm[E] * ge + 0.5 * u * drho[E] * he;
+      js_ += dm[S] * gs;
+      jn_ += dm[N] * gn;
+    }
+    s.j_c[r] = jc;
+    s.j_w[r] = jw;
+    s.j_e[r] = je;
+    s.j_s[r] = js_;
+    s.j_n[r] = jn_;
+  }
+}
+
+}  // namespace ringsim::reynolds::detail

@@ -1,0 +1,54 @@
+#pragma once
+// Private to the reynolds module: the 2D finite-volume system of
+// reynolds2d.hpp (SPEC §5), its unknown numbering, sparse pattern and
+// factorisations.
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+#include <vector>
+
+#include "ringsim/reynolds/reynolds2d.hpp"
+
+namespace ringsim::reynolds {
+
+struct Reynolds2DWorkspace::Impl {
+  // Grid the numbering and pattern were built for.
+  int nx = 0, nphi = 0;
+  std::vector<char> gap_column;
+  // Unknowns: interior x-nodes of the columns outside the gap.
+  std::vector<int> node_of;   ///< unknown → node
+  std::vector<int> unknown_of;  ///< node → unknown, −1 for Dirichlet nodes
+  // Node properties (SPEC §4, isothermal) and their pressure derivatives.
+  std::vector<double> thinning, drho_dp, m, dm_dp;  ///< m = ρ/η
+  // Face quantities: x-faces (i+½, j) at j·(nx−1)+i, φ-faces (i, j+½) at j·nx+i.
+  std::vector<double> h_x, h_y, k_x, k_y, couette_x;
+  // Per unknown: F(p) = A p − b, diag A_ii, and the Jacobian row values
+  // (diagonal, W, E, S, N neighbours; 0 for Dirichlet neighbours).
+  std::vector<double> residual, a_diag;
+  std::vector<double> j_c, j_w, j_e, j_s, j_n;
+  // Positions of the row entries in the matrix value array (−1: none).
+  std::vector<int> pos_c, pos_w, pos_e, pos_s, pos_n;
+  Eigen::SparseMatrix<double> matrix;
+  Eigen::VectorXd rhs, step;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+  bool ldlt_analyzed = false, lu_analyzed = false;
+  std::vector<double> p_prev;
+};
+
+namespace detail {
+
+/// Builds numbering, pattern and scratch for `grid` unless already built.
+void Prepare2D(const Grid2D& grid, Reynolds2DWorkspace& ws);
+
+/// ρ, η, ρ/η and pressure derivatives at every node (SPEC §4), shear
+/// thinning at the Couette rate |U|/h as the 1D solver.
+void UpdateProperties2D(const lubricant::Lubricant& oil, const lubricant::IsothermalOil& iso,
+                        const Reynolds2DInput& in, bool first, Reynolds2DWorkspace& ws);
+
+/// Face conductances, F(p) and A_ii per unknown; with `jacobian` the row
+/// values j_* hold ∂F/∂p including ρ(p), η(p); otherwise A.
+void Assemble2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspace& ws, bool jacobian);
+
+}  // namespace detail
+}  // namespace ringsim::reynolds

@@ -1,0 +1,310 @@
+// SPEC §5: 2D Reynolds over (x, φ) with Swift–Stieber cavitation as an LCP,
+// the ring gap of seed Eq. 35, the active-set solver with sparse direct
+// steps, and the seed's projected SOR (Eqs. 19–20) in 2D as the baseline.
+#include "ringsim/reynolds/reynolds2d.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "assembly2d.hpp"
+#include "ringsim/common/input_error.hpp"
+
+namespace ringsim::reynolds {
+
+bool Reynolds2DOptions::IsValid(std::string* why) const {
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (!std::isfinite(cavitation_pressure_Pa)) return fail("cavitation_pressure_Pa must be finite");
+  if (!(tolerance > 0.0)) return fail("tolerance must be positive");
+  if (max_iterations < 1) return fail("max_iterations must be at least 1");
+  if (!(sor_relaxation > 0.0 && sor_relaxation < 2.0)) return fail("sor_relaxation must lie in (0, 2)");
+  if (!(sor_tolerance > 0.0)) return fail("sor_tolerance must be positive");
+  if (sor_max_sweeps < 1) return fail("sor_max_sweeps must be at least 1");
+  return true;
+}
+
+Reynolds2DWorkspace::Reynolds2DWorkspace() = default;
+Reynolds2DWorkspace::~Reynolds2DWorkspace() = default;
+Reynolds2DWorkspace::Reynolds2DWorkspace(Reynolds2DWorkspace&&) noexcept = default;
+Reynolds2DWorkspace& Reynolds2DWorkspace::operator=(Reynolds2DWorkspace&&) noexcept = default;
+
+namespace {
+
+using Impl = Reynolds2DWorkspace::Impl;
+
+bool PressureDependent(const lubricant::Lubricant& oil) {
+  const auto& s = oil.spec();
+  return s.viscosity_model != lubricant::ViscosityModel::kIsoviscous ||
+         s.density_model != lubricant::DensityModel::kConstant;
+}
+
+double GapPressure(const Grid2D& g, const Reynolds2DInput& in) {
+  // Seed Eq. 35: the gas in the gap is at the mean of the two edge pressures.
+  return std::isnan(g.gap.pressure_Pa) ? 0.5 * (in.p_combustion_Pa + in.p_crankcase_Pa)
+                                       : g.gap.pressure_Pa;
+}
+
+void CheckInput(const Grid2D& g, const Reynolds2DOptions& opt, const Reynolds2DInput& in) {
+  std::string why;
+  if (!opt.IsValid(&why)) throw InputError("", 0, "reynolds2d", why);
+  if (g.nx() < 3 || g.nphi() < 4 || static_cast<int>(g.gap_column.size()) != g.nphi())
+    throw InputError("", 0, "reynolds2d.grid", "grid is not initialised");
+  if (static_cast<int>(in.h_node_m.size()) != g.size())
+    throw InputError("", 0, "reynolds2d.film",
+                     "needs nx·n_phi = " + std::to_string(g.size()) + " node values, got " +
+                         std::to_string(in.h_node_m.size()));
+  if (!in.h_xface_m.empty() && static_cast<int>(in.h_xface_m.size()) != (g.nx() - 1) * g.nphi())
+    throw InputError("", 0, "reynolds2d.film",
+                     "x-face film needs (nx−1)·n_phi = " + std::to_string((g.nx() - 1) * g.nphi()) +
+                         " values, got " + std::to_string(in.h_xface_m.size()));
+  for (double h : in.h_node_m)
+    if (!(h > 0.0) || !std::isfinite(h))
+      throw InputError("", 0, "reynolds2d.film", "film thickness must be positive and finite");
+  for (double h : in.h_xface_m)
+    if (!(h > 0.0) || !std::isfinite(h))
+      throw InputError("", 0, "reynolds2d.film", "x-face film thickness must be positive and finite");
+  for (double v : {in.entrainment_m_s, in.sliding_m_s, in.p_combustion_Pa, in.p_crankcase_Pa})
+    if (!std::isfinite(v)) throw InputError("", 0, "reynolds2d.input", "speeds and pressures must be finite");
+  if (!(in.temperature_K > 0.0)) throw InputError("", 0, "reynolds2d.input", "temperature must be positive");
+}
+
+/// Dirichlet values (edges, gap columns) and, when cold, the linear guess
+/// across the face kept ≥ p_cav, as the 1D solver.
+void Boundaries(const Grid2D& g, const Reynolds2DInput& in, double p_cav, Reynolds2DWorkspace& ws) {
+  const int nx = g.nx();
+  const double p_gap = GapPressure(g, in);
+  for (int j = 0; j < g.nphi(); ++j) {
+    for (int i = 0; i < nx; ++i) {
+      double& p = ws.p_Pa[g.Index(i, j)];
+      if (g.gap_column[j]) {
+        p = p_gap;
+      } else if (i == 0) {
+        p = in.p_combustion_Pa;
+      } else if (i == nx - 1) {
+        p = in.p_crankcase_Pa;
+      } else if (!ws.warm) {
+        const double s = static_cast<double>(i) / (nx - 1);
+        p = std::max(p_cav, (1.0 - s) * in.p_combustion_Pa + s * in.p_crankcase_Pa);
+      }
+    }
+  }
+  std::fill(ws.cavitated.begin(), ws.cavitated.end(), 0);
+}
+
+double PressureScale(const Grid2D& g, const Reynolds2DInput& in, double p_cav) {
+  const double p_gap = GapPressure(g, in);
+  return std::max({std::abs(in.p_combustion_Pa - in.p_crankcase_Pa),
+                   1e-2 * std::max({p_cav, in.p_combustion_Pa, in.p_crankcase_Pa, p_gap}), 1.0});
+}
+
+/// Writes the active-set Newton system (cavitated rows pinned to p_cav,
+/// their columns moved to the right side so that a symmetric J stays
+/// symmetric) into the fixed pattern.
+void FillStep(const Reynolds2DWorkspace& ws, double p_cav, Impl& s) {
+  double* v = s.matrix.valuePtr();
+  const int nu = static_cast<int>(s.node_of.size());
+  const auto& cav = ws.cavitated;
+  for (int r = 0; r < nu; ++r) {
+    const int node = s.node_of[r];
+    if (cav[node]) {
+      v[s.pos_c[r]] = 1.0;
+      for (int q : {s.pos_w[r], s.pos_e[r], s.pos_s[r], s.pos_n[r]})
+        if (q >= 0) v[q] = 0.0;
+      s.rhs[r] = p_cav - ws.p_Pa[node];
+      continue;
+    }
+    v[s.pos_c[r]] = s.j_c[r];
+    double b = -s.residual[r];
+    const int nx = s.nx, nphi = s.nphi;
+    const int i = node % nx, j = node / nx;
+    const int nb[4] = {node - 1, node + 1, ((j + nphi - 1) % nphi) * nx + i, ((j + 1) % nphi) * nx + i};
+    const int pos[4] = {s.pos_w[r], s.pos_e[r], s.pos_s[r], s.pos_n[r]};
+    const double jv[4] = {s.j_w[r], s.j_e[r], s.j_s[r], s.j_n[r]};
+    for (int k = 0; k < 4; ++k) {
+      if (pos[k] < 0) continue;  // Dirichlet neighbour: its δ is 0
+      if (cav[nb[k]]) {
+        v[pos[k]] = 0.0;
+        b -= jv[k] * (p_cav - ws.p_Pa[nb[k]]);
+      } else {
+        v[pos[k]] = jv[k];
+      }
+    }
+    s.rhs[r] = b;
+  }
+}
+
+void Factorise(bool symmetric, Impl& s) {
+  if (symmetric) {
+    if (!s.ldlt_analyzed) s.ldlt.analyzePattern(s.matrix), s.ldlt_analyzed = true;
+    s.ldlt.factorize(s.matrix);
+    if (s.ldlt.info() != Eigen::Success) throw SolverError("SolveReynolds2D: LDLT factorisation failed");
+    s.step = s.ldlt.solve(s.rhs);
+  } else {
+    if (!s.lu_analyzed) s.lu.analyzePattern(s.matrix), s.lu_analyzed = true;
+    s.lu.factorize(s.matrix);
+    if (s.lu.info() != Eigen::Success)
+      throw SolverError("SolveReynolds2D: sparse LU factorisation failed: " + s.lu.lastErrorMessage());
+    s.step = s.lu.solve(s.rhs);
+  }
+}
+
+/// Primal–dual active set / semismooth Newton on min(p − p_cav, F/A_ii)
+/// (as reynolds1d.cpp): node cavitated when F > A_ii (p − p_cav); for a
+/// fixed set one sparse solve is exact (constant ρ, η) or a Newton step on
+/// the nonlinear residual.
+Reynolds2DSummary SolveActiveSet(const Grid2D& g, const lubricant::Lubricant& oil,
+                                 const Reynolds2DOptions& opt, const Reynolds2DInput& in,
+                                 Reynolds2DWorkspace& ws) {
+  Impl& s = *ws.impl;
+  const double p_cav = opt.cavitation_pressure_Pa;
+  const bool nonlinear = PressureDependent(oil);
+  const auto iso = oil.AtTemperature(in.temperature_K);
+  const int nu = static_cast<int>(s.node_of.size());
+  const double scale0 = PressureScale(g, in, p_cav);
+  const int limit = std::max(opt.max_iterations, g.nx() + g.nphi());
+  Reynolds2DSummary r;
+  r.unknowns = nu;
+  for (int it = 0; it <= limit; ++it) {
+    if (it == 0 || nonlinear) {
+      detail::UpdateProperties2D(oil, iso, in, it == 0, ws);
+      detail::Assemble2D(g, in, ws, nonlinear);
+    } else {
+      // Constant A: F = A p − b updated from the row values.
+      const int nx = s.nx, nphi = s.nphi;
+      for (int q = 0; q < nu; ++q) {
+        const int node = s.node_of[q], i = node % nx, j = node / nx;
+        const int fw = j * (nx - 1) + i - 1;
+        const double* p = ws.p_Pa.data();
+        s.residual[q] = s.j_c[q] * p[node] + s.j_w[q] * p[node - 1] + s.j_e[q] * p[node + 1] +
+                        s.j_s[q] * p[((j + nphi - 1) % nphi) * nx + i] +
+                        s.j_n[q] * p[((j + 1) % nphi) * nx + i] +
+                        (s.couette_x[fw + 1] - s.couette_x[fw]);
+      }
+    }
+    double r_max = 0.0, scale = scale0;
+    int active = 0;
+    for (int q = 0; q < nu; ++q) {
+      const int node = s.node_of[q];
+      const double gap = ws.p_Pa[node] - p_cav, F = s.residual[q];
+      r_max = std::max(r_max, std::abs(std::min(gap, F / s.a_diag[q])));
+      scale = std::max(scale, std::abs(gap));
+      ws.cavitated[node] = F > s.a_diag[q] * gap ? 1 : 0;
+      active += ws.cavitated[node];
+    }
+    r.iterations = it;
+    r.active_nodes = active;
+    r.residual = r_max / scale;
+    if (!std::isfinite(r_max)) break;
+    if (it > 0 && r_max <= std::max(opt.tolerance, 1e-11) * scale) {
+      r.active_nodes = 0;
+      for (int q = 0; q < nu; ++q) {
+        const int node = s.node_of[q];
+        ws.cavitated[node] = ws.p_Pa[node] - p_cav <= 1e-9 * scale ? 1 : 0;
+        r.active_nodes += ws.cavitated[node];
+      }
+      r.converged = true;
+      return r;
+    }
+    if (it == limit) break;
+    FillStep(ws, p_cav, s);
+    Factorise(!nonlinear, s);
+    for (int q = 0; q < nu; ++q) ws.p_Pa[s.node_of[q]] += s.step[q];
+  }
+  return r;
+}
+
+/// Seed Eq. 20 on pressures relative to p_cav, floored at 1 Pa per node.
+double RelativeChange(const Reynolds2DWorkspace& ws, const Impl& s, double p_cav) {
+  double num = 0.0, den = 0.0;
+  const int nu = static_cast<int>(s.node_of.size());
+  for (int q = 0; q < nu; ++q) {
+    const double p = ws.p_Pa[s.node_of[q]];
+    num += std::abs(p - s.p_prev[q]);
+    den += std::abs(p - p_cav);
+  }
+  return num / std::max(den, 1.0 * nu);
+}
+
+/// The seed's projected SOR (Eq. 19) in 2D: Gauss–Seidel node by node in
+/// the unknown order (x fastest, then φ), over-relaxed by γ, projected onto
+/// p ≥ p_cav, ρ and η refreshed every sweep, stopped by Eq. 20.
+Reynolds2DSummary SolveSor(const Grid2D& g, const lubricant::Lubricant& oil,
+                           const Reynolds2DOptions& opt, const Reynolds2DInput& in,
+                           Reynolds2DWorkspace& ws) {
+  Impl& s = *ws.impl;
+  const double p_cav = opt.cavitation_pressure_Pa, w = opt.sor_relaxation;
+  const bool nonlinear = PressureDependent(oil);
+  const auto iso = oil.AtTemperature(in.temperature_K);
+  const int nu = static_cast<int>(s.node_of.size()), nx = s.nx, nphi = s.nphi;
+  Reynolds2DSummary r;
+  r.unknowns = nu;
+  double* p = ws.p_Pa.data();
+  for (int sweep = 0; sweep < opt.sor_max_sweeps; ++sweep) {
+    if (sweep == 0 || nonlinear) {
+      detail::UpdateProperties2D(oil, iso, in, sweep == 0, ws);
+      detail::Assemble2D(g, in, ws, /*jacobian=*/false);
+    }
+    for (int q = 0; q < nu; ++q) s.p_prev[q] = p[s.node_of[q]];
+    for (int q = 0; q < nu; ++q) {
+      const int node = s.node_of[q], i = node % nx, j = node / nx;
+      const int fw = j * (nx - 1) + i - 1;
+      const double off = s.j_w[q] * p[node - 1] + s.j_e[q] * p[node + 1] +
+                         s.j_s[q] * p[((j + nphi - 1) % nphi) * nx + i] +
+                         s.j_n[q] * p[((j + 1) % nphi) * nx + i];
+      const double gs = (-(s.couette_x[fw + 1] - s.couette_x[fw]) - off) / s.j_c[q];
+      p[node] = std::max(p_cav, (1.0 - w) * p[node] + w * gs);
+    }
+    r.change = RelativeChange(ws, s, p_cav);
+    r.iterations = sweep + 1;
+    if (r.change <= opt.sor_tolerance) {
+      r.converged = true;
+      break;
+    }
+  }
+  r.active_nodes = 0;
+  for (int q = 0; q < nu; ++q) {
+    const int node = s.node_of[q];
+    ws.cavitated[node] = p[node] <= p_cav ? 1 : 0;
+    r.active_nodes += ws.cavitated[node];
+  }
+  return r;
+}
+
+}  // namespace
+
+Reynolds2DSummary SolveReynolds2D(const Grid2D& grid, const lubricant::Lubricant& oil,
+                                  const Reynolds2DOptions& options, const Reynolds2DInput& input,
+                                  Reynolds2DWorkspace& ws) {
+  CheckInput(grid, options, input);
+  detail::Prepare2D(grid, ws);
+  Boundaries(grid, input, options.cavitation_pressure_Pa, ws);
+  const Reynolds2DSummary s = options.method == Method2D::kSor
+                                  ? SolveSor(grid, oil, options, input, ws)
+                                  : SolveActiveSet(grid, oil, options, input, ws);
+  ws.warm = s.converged;
+  return s;
+}
+
+std::vector<double> LoadPerLength(const Grid2D& g, const Reynolds2DWorkspace& ws, double p_ref) {
+  const int nx = g.nx();
+  std::vector<double> w(g.nphi(), 0.0);
+  if (static_cast<int>(ws.p_Pa.size()) != g.size())
+    throw InputError("", 0, "reynolds2d", "workspace does not hold a solution on this grid");
+  for (int j = 0; j < g.nphi(); ++j) {
+    double sum = 0.0;
+    for (int i = 0; i < nx; ++i)
+      sum += (i == 0 || i == nx - 1 ? 0.5 : 1.0) * (ws.p_Pa[g.Index(i, j)] - p_ref);
+    w[j] = sum * g.x.dx_m;
+  }
+  return w;
+}
+
+double TotalLoad(const Grid2D& g, const Reynolds2DWorkspace& ws, double p_ref) {
+  double total = 0.0;
+  for (double w : LoadPerLength(g, ws, p_ref)) total += w;
+  return total * g.dy_m;
+}
+
+}  // namespace ringsim::reynolds
