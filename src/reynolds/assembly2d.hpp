@@ -7,6 +7,7 @@
 #include <Eigen/SparseLU>
 #include <vector>
 
+#include "ringsim/reynolds/reynolds1d.hpp"
 #include "ringsim/reynolds/reynolds2d.hpp"
 
 namespace ringsim::reynolds {
@@ -34,6 +35,9 @@ struct Reynolds2DWorkspace::Impl {
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
   bool ldlt_analyzed = false, lu_analyzed = false;
   std::vector<double> p_prev;
+  // Cold-start guess: the 1D solution of each column (reynolds2d.cpp).
+  Reynolds1DWorkspace slice;
+  std::vector<double> slice_node, slice_face;
 };
 
 namespace detail {

@@ -99,6 +99,45 @@ double PressureScale(const Grid2D& g, const Reynolds2DInput& in, double p_cav) {
                    1e-2 * std::max({p_cav, in.p_combustion_Pa, in.p_crankcase_Pa, p_gap}), 1.0});
 }
 
+/// Cold start of the active set: each column outside the gap solved as an
+/// independent 1D film (reynolds1d.hpp, same x-grid, rows and cavitation
+/// rule), warm-started from its neighbour. Circumferential flow and the gap
+/// then only move the cavitation boundaries by a few nodes, which the 2D
+/// active-set iteration corrects in a few sparse solves instead of moving
+/// them one node per iteration from the linear guess. A column whose 1D
+/// solve does not converge keeps the linear guess.
+void SliceGuess(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds2DOptions& opt,
+                const Reynolds2DInput& in, Reynolds2DWorkspace& ws) {
+  Impl& s = *ws.impl;
+  const int nx = g.nx();
+  ReynoldsOptions o;
+  o.nodes = nx;
+  o.cavitation_pressure_Pa = opt.cavitation_pressure_Pa;
+  o.tolerance = opt.tolerance;
+  o.max_iterations = opt.max_iterations;
+  s.slice_node.resize(nx);
+  s.slice_face.resize(nx - 1);
+  Reynolds1DInput in1;
+  in1.h_node_m = s.slice_node;
+  in1.h_face_m = s.slice_face;
+  in1.entrainment_m_s = in.entrainment_m_s;
+  in1.sliding_m_s = in.sliding_m_s;
+  in1.p_combustion_Pa = in.p_combustion_Pa;
+  in1.p_crankcase_Pa = in.p_crankcase_Pa;
+  in1.temperature_K = in.temperature_K;
+  s.slice.warm = false;
+  for (int j = 0; j < g.nphi(); ++j) {
+    if (g.gap_column[j]) continue;
+    for (int i = 0; i < nx; ++i) s.slice_node[i] = in.h_node_m[g.Index(i, j)];
+    for (int i = 0; i + 1 < nx; ++i)
+      s.slice_face[i] = in.h_xface_m.empty() ? 0.5 * (s.slice_node[i] + s.slice_node[i + 1])
+                                             : in.h_xface_m[j * (nx - 1) + i];
+    const auto r = SolveReynolds1D(g.x, oil, o, in1, s.slice);
+    if (!r.converged) continue;
+    for (int i = 1; i + 1 < nx; ++i) ws.p_Pa[g.Index(i, j)] = s.slice.p_Pa[i];
+  }
+}
+
 /// Writes the active-set Newton system (cavitated rows pinned to p_cav,
 /// their columns moved to the right side so that a symmetric J stays
 /// symmetric) into the fixed pattern.
@@ -279,7 +318,9 @@ Reynolds2DSummary SolveReynolds2D(const Grid2D& grid, const lubricant::Lubricant
                                   Reynolds2DWorkspace& ws) {
   CheckInput(grid, options, input);
   detail::Prepare2D(grid, ws);
+  const bool cold = !ws.warm;
   Boundaries(grid, input, options.cavitation_pressure_Pa, ws);
+  if (cold && options.method == Method2D::kActiveSet) SliceGuess(grid, oil, options, input, ws);
   const Reynolds2DSummary s = options.method == Method2D::kSor
                                   ? SolveSor(grid, oil, options, input, ws)
                                   : SolveActiveSet(grid, oil, options, input, ws);
