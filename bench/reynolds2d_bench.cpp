@@ -56,9 +56,11 @@ struct Case {
 /// range(0) = nx, range(1) = n_phi, range(2) = 1 for the piezoviscous oil.
 /// `warm`: each solve starts from the previous solution at a 0.5 % different
 /// film (as in a crank loop); otherwise from the cold linear guess.
-void Solve(benchmark::State& state, Method2D method, bool warm) {
+void Solve(benchmark::State& state, Method2D method, bool warm,
+           LinearSolver2D linear = LinearSolver2D::kDirect) {
   Case c(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), state.range(2) != 0);
   c.options.method = method;
+  c.options.linear_solver = linear;
   Reynolds2DWorkspace ws;
   std::vector<double> h_alt = c.h;
   for (double& v : h_alt) v *= 1.005;
@@ -86,6 +88,12 @@ void Solve(benchmark::State& state, Method2D method, bool warm) {
 
 void BM_Reynolds2DActiveSetCold(benchmark::State& s) { Solve(s, Method2D::kActiveSet, false); }
 void BM_Reynolds2DActiveSetWarm(benchmark::State& s) { Solve(s, Method2D::kActiveSet, true); }
+void BM_Reynolds2DLineBicgstabCold(benchmark::State& s) {
+  Solve(s, Method2D::kActiveSet, false, LinearSolver2D::kLineBicgstab);
+}
+void BM_Reynolds2DLineBicgstabWarm(benchmark::State& s) {
+  Solve(s, Method2D::kActiveSet, true, LinearSolver2D::kLineBicgstab);
+}
 void BM_Reynolds2DSorCold(benchmark::State& s) { Solve(s, Method2D::kSor, false); }
 
 // The target grid, isoviscous (symmetric: LDLT) and piezoviscous (LU).
@@ -96,6 +104,12 @@ BENCHMARK(BM_Reynolds2DActiveSetCold)
     ->Args({50, 45, 0})->Args({100, 90, 0})->Args({141, 127, 0})->Args({283, 254, 0})->Args({400, 360, 0})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Reynolds2DActiveSetWarm)
+    ->Args({50, 45, 0})->Args({100, 90, 0})->Args({141, 127, 0})->Args({283, 254, 0})->Args({400, 360, 0})
+    ->Unit(benchmark::kMillisecond);
+// The same with the x-line preconditioned BiCGSTAB step.
+BENCHMARK(BM_Reynolds2DLineBicgstabCold)->Args({200, 180, 0})->Args({200, 180, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Reynolds2DLineBicgstabWarm)->Args({200, 180, 0})->Args({200, 180, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Reynolds2DLineBicgstabCold)
     ->Args({50, 45, 0})->Args({100, 90, 0})->Args({141, 127, 0})->Args({283, 254, 0})->Args({400, 360, 0})
     ->Unit(benchmark::kMillisecond);
 // The baseline on the same grid and stopping level (few repetitions: slow).

@@ -60,7 +60,12 @@ void Prepare2D(const Grid2D& g, Reynolds2DWorkspace& ws) {
   const double* base = s.matrix.valuePtr();
   auto pos = [&](int r, int c) { return c < 0 ? -1 : static_cast<int>(&s.matrix.coeffRef(r, c) - base); };
   for (auto* v : {&s.pos_c, &s.pos_w, &s.pos_e, &s.pos_s, &s.pos_n}) v->assign(m, -1);
+  for (auto* v : {&s.nb_w, &s.nb_e, &s.nb_s, &s.nb_n}) v->assign(m, -1);
   for (int r = 0; r < m; ++r) {
+    s.nb_w[r] = neighbour(r, -1, 0);
+    s.nb_e[r] = neighbour(r, 1, 0);
+    s.nb_s[r] = neighbour(r, 0, -1);
+    s.nb_n[r] = neighbour(r, 0, 1);
     s.pos_c[r] = pos(r, r);
     s.pos_w[r] = pos(r, neighbour(r, -1, 0));
     s.pos_e[r] = pos(r, neighbour(r, 1, 0));

@@ -29,6 +29,10 @@ struct Reynolds2DWorkspace::Impl {
   std::vector<double> j_c, j_w, j_e, j_s, j_n;
   // Positions of the row entries in the matrix value array (−1: none).
   std::vector<int> pos_c, pos_w, pos_e, pos_s, pos_n;
+  // Neighbour unknowns per unknown (−1: Dirichlet) and the x-line Thomas
+  // factors of the iterative step (line_krylov2d.hpp).
+  std::vector<int> nb_w, nb_e, nb_s, nb_n;
+  std::vector<double> line_lower, line_inv, line_cp;
   Eigen::SparseMatrix<double> matrix;
   Eigen::VectorXd rhs, step;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;

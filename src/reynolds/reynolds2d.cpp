@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "assembly2d.hpp"
+#include "line_krylov2d.hpp"
 #include "ringsim/common/input_error.hpp"
 
 namespace ringsim::reynolds {
@@ -21,6 +22,8 @@ bool Reynolds2DOptions::IsValid(std::string* why) const {
   if (max_iterations < 1) return fail("max_iterations must be at least 1");
   if (!(sor_relaxation > 0.0 && sor_relaxation < 2.0)) return fail("sor_relaxation must lie in (0, 2)");
   if (!(sor_tolerance > 0.0)) return fail("sor_tolerance must be positive");
+  if (!(krylov_tolerance > 0.0 && krylov_tolerance < 1.0)) return fail("krylov_tolerance must lie in (0, 1)");
+  if (krylov_max_iterations < 1) return fail("krylov_max_iterations must be at least 1");
   if (sor_max_sweeps < 1) return fail("sor_max_sweeps must be at least 1");
   return true;
 }
@@ -248,7 +251,12 @@ Reynolds2DSummary SolveActiveSet(const Grid2D& g, const lubricant::Lubricant& oi
     }
     if (it == limit) break;
     FillStep(ws, p_cav, s);
-    Factorise(!nonlinear, s);
+    int krylov_iterations = 0;
+    const bool iterative = opt.linear_solver == LinearSolver2D::kLineBicgstab &&
+                           detail::SolveStepLineBicgstab(ws, s, opt.krylov_tolerance,
+                                                         opt.krylov_max_iterations, &krylov_iterations);
+    r.krylov_iterations += krylov_iterations;
+    if (!iterative) Factorise(!nonlinear, s);
     for (int q = 0; q < nu; ++q) ws.p_Pa[s.node_of[q]] += s.step[q];
   }
   return r;

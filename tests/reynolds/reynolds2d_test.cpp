@@ -277,6 +277,33 @@ TEST(Reynolds2D, SorBaselineAgreesWithActiveSet) {
   EXPECT_REL_NEAR(TotalLoad(g, b, kPcav), TotalLoad(g, a, kPcav), 1e-4);
 }
 
+void ExpectLineBicgstabMatchesDirect(const lubricant::Lubricant& oil, bool tight_tolerance) {
+  RingGap gap;
+  gap.width_m = 0.2e-3;
+  const Grid2D g(kWidth, 101, kRadius, 90, gap);
+  const auto h = ComposeFilm(g, Profile(g.x), kHm, FourierShape({0.0, 0.0, 0.3 * kHm, 0.0, 0.1 * kHm}, {}));
+  Reynolds2DWorkspace a, b;
+  const auto sa = SolveReynolds2D(g, oil, Options2D(), Input2D(h), a);
+  auto o = Options2D();
+  o.linear_solver = LinearSolver2D::kLineBicgstab;
+  if (tight_tolerance) o.tolerance = 1e-12;
+  const auto sb = SolveReynolds2D(g, oil, o, Input2D(h), b);
+  ASSERT_TRUE(sa.converged && sb.converged);
+  EXPECT_GT(sb.krylov_iterations, 0);
+  double peak = 0.0, worst = 0.0;
+  for (double p : a.p_Pa) peak = std::max(peak, p - kPcav);
+  for (int k = 0; k < g.size(); ++k) worst = std::max(worst, std::abs(a.p_Pa[k] - b.p_Pa[k]));
+  std::printf("[line BiCGSTAB] steps %d, Krylov iterations %d, max |Δp|/peak vs direct %.2e\n",
+              sb.iterations, sb.krylov_iterations, worst / peak);
+  EXPECT_LE(worst, 1e-7 * peak);
+  EXPECT_EQ(sa.active_nodes, sb.active_nodes);
+}
+
+TEST(Reynolds2D, LineBicgstabStepMatchesDirectIsoviscous) { ExpectLineBicgstabMatchesDirect(IsoviscousOil(), false); }
+TEST(Reynolds2D, LineBicgstabStepMatchesDirectPiezoviscous) {
+  ExpectLineBicgstabMatchesDirect(PiezoviscousOil(), true);
+}
+
 TEST(Reynolds2D, WarmStartConvergesInFewIterations) {
   const auto oil = IsoviscousOil();
   const Grid2D g(kWidth, 101, kRadius, 60);
@@ -341,6 +368,9 @@ TEST(Reynolds2D, BadInputGivesClearErrors) {
   EXPECT_THROW(SolveReynolds2D(g, oil, Options2D(), Input2D(h), ws), InputError);
   h[17] = kHm;
   auto o = Options2D();
+  Reynolds2DOptions k = Options2D();
+  k.krylov_tolerance = 0.0;
+  EXPECT_FALSE(k.IsValid(nullptr));
   o.sor_relaxation = 2.0;
   std::string why;
   EXPECT_FALSE(o.IsValid(&why));

@@ -27,6 +27,14 @@ namespace ringsim::reynolds {
 
 enum class Method2D { kActiveSet, kSor };
 
+/// Linear solve inside each active-set (Newton) step. kDirect: sparse
+/// direct factorisation (the default). kLineBicgstab: BiCGSTAB
+/// preconditioned by the x-line tridiagonal blocks (one Thomas solve per
+/// column), O(nodes) per iteration; exploits the film's anisotropy
+/// (φ-conductance ~(dx/dy)² of the x one) and falls back to the direct
+/// solve if it does not reach krylov_tolerance.
+enum class LinearSolver2D { kDirect, kLineBicgstab };
+
 struct Reynolds2DOptions {
   Method2D method = Method2D::kActiveSet;
   double cavitation_pressure_Pa = 101325.0;  ///< p_cav, absolute [Pa]
@@ -34,6 +42,9 @@ struct Reynolds2DOptions {
   /// ≤ tolerance × the film's pressure scale (as the 1D solver), > 0.
   double tolerance = 1e-10;
   int max_iterations = 200;        ///< active-set iterations [-], ≥ 1 (at least nx + n_phi are allowed)
+  LinearSolver2D linear_solver = LinearSolver2D::kDirect;
+  double krylov_tolerance = 1e-10;  ///< kLineBicgstab: ‖residual‖ ≤ this × ‖rhs‖ of each step, in (0, 1)
+  int krylov_max_iterations = 200;  ///< kLineBicgstab iterations per step before the direct fallback, ≥ 1
   double sor_relaxation = 1.8;     ///< SOR over-relaxation γ (seed Eq. 19), in (0, 2)
   double sor_tolerance = 1e-5;     ///< SOR stopping value of seed Eq. 20 [-], > 0
   int sor_max_sweeps = 2000000;    ///< SOR sweep limit [-], ≥ 1
@@ -61,6 +72,7 @@ struct Reynolds2DSummary {
   double change = 0.0;         ///< last Eq. 20 value (SOR)
   int active_nodes = 0;        ///< cavitated (p = p_cav) unknowns
   int unknowns = 0;            ///< interior nodes outside the gap
+  int krylov_iterations = 0;   ///< kLineBicgstab iterations over all steps
   double cavitated_fraction() const { return unknowns > 0 ? double(active_nodes) / unknowns : 0.0; }
 };
 
