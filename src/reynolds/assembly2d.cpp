@@ -37,7 +37,7 @@ void Prepare2D(const Grid2D& g, Reynolds2DWorkspace& ws) {
     }
   }
   const int m = static_cast<int>(s.node_of.size());
-  for (auto* v : {&s.residual, &s.a_diag, &s.j_c, &s.j_w, &s.j_e, &s.j_s, &s.j_n, &s.p_prev})
+  for (auto* v : {&s.residual, &s.a_diag, &s.source, &s.j_c, &s.j_w, &s.j_e, &s.j_s, &s.j_n, &s.p_prev})
     v->assign(m, 0.0);
   // Pattern: the 5-point stencil among unknowns (periodic in φ).
   std::vector<Eigen::Triplet<double>> t;
@@ -123,6 +123,8 @@ void Assemble2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspace&
   }
   const double* p = ws.p_Pa.data();
   const int nu = static_cast<int>(s.node_of.size());
+  const bool squeeze = in.dt_s > 0.0;
+  const double squeeze_factor = squeeze ? dx / in.dt_s : 0.0;
   for (int r = 0; r < nu; ++r) {
     const int node = s.node_of[r];
     const int i = node % nx, j = node / nx;
@@ -134,8 +136,12 @@ void Assemble2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspace&
     const double ks = s.k_y[fs] * cy, kn = s.k_y[fn] * cy;
     const double diag = kw + ke + ks + kn;
     s.a_diag[r] = diag;
+    // Squeeze, implicit Euler as 1D: dx·dy ∂t(ρh) / dy = (dx/Δt)(ρh − (ρh)_old).
+    double source = s.couette_x[fe] - s.couette_x[fw];
+    if (squeeze) source += squeeze_factor * (rho[node] * h[node] - in.rho_h_old_kg_m2[node]);
+    s.source[r] = source;
     s.residual[r] = kw * (p[node] - p[W]) + ke * (p[node] - p[E]) + ks * (p[node] - p[S]) +
-                    kn * (p[node] - p[N]) + (s.couette_x[fe] - s.couette_x[fw]);
+                    kn * (p[node] - p[N]) + source;
     double jc = diag, jw = -kw, je = -ke, js_ = -ks, jn_ = -kn;
     if (jacobian) {
       // ∂/∂p of k through ρ/η of both face nodes, ∂/∂p of C through ρ.
@@ -152,6 +158,7 @@ void Assemble2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspace&
       je += dm[E] * ge + 0.5 * u * drho[E] * he;
       js_ += dm[S] * gs;
       jn_ += dm[N] * gn;
+      if (squeeze) jc += squeeze_factor * drho[node] * h[node];
     }
     s.j_c[r] = jc;
     s.j_w[r] = jw;

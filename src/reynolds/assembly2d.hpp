@@ -26,6 +26,8 @@ struct Reynolds2DWorkspace::Impl {
   // Per unknown: F(p) = A p − b, diag A_ii, and the Jacobian row values
   // (diagonal, W, E, S, N neighbours; 0 for Dirichlet neighbours).
   std::vector<double> residual, a_diag;
+  /// Per unknown: C_{i+½} − C_{i−½} + (dx/Δt)(ρh − (ρh)_old), the p-free part of F.
+  std::vector<double> source;
   std::vector<double> j_c, j_w, j_e, j_s, j_n;
   // Positions of the row entries in the matrix value array (−1: none).
   std::vector<int> pos_c, pos_w, pos_e, pos_s, pos_n;
@@ -41,7 +43,7 @@ struct Reynolds2DWorkspace::Impl {
   std::vector<double> p_prev;
   // Cold-start guess: the 1D solution of each column (reynolds2d.cpp).
   Reynolds1DWorkspace slice;
-  std::vector<double> slice_node, slice_face;
+  std::vector<double> slice_node, slice_face, slice_rho_h_old;
 };
 
 namespace detail {

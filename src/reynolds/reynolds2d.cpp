@@ -65,6 +65,12 @@ void CheckInput(const Grid2D& g, const Reynolds2DOptions& opt, const Reynolds2DI
   for (double h : in.h_node_m)
     if (!(h > 0.0) || !std::isfinite(h))
       throw InputError("", 0, "reynolds2d.film", "film thickness must be positive and finite");
+  if (!(in.dt_s >= 0.0) || !std::isfinite(in.dt_s))
+    throw InputError("", 0, "reynolds2d.input", "time step must be finite and ≥ 0");
+  if (in.dt_s > 0.0 && static_cast<int>(in.rho_h_old_kg_m2.size()) != g.size())
+    throw InputError("", 0, "reynolds2d.input",
+                     "squeeze needs nx·n_phi = " + std::to_string(g.size()) + " previous ρh values, got " +
+                         std::to_string(in.rho_h_old_kg_m2.size()));
   for (double h : in.h_xface_m)
     if (!(h > 0.0) || !std::isfinite(h))
       throw InputError("", 0, "reynolds2d.film", "x-face film thickness must be positive and finite");
@@ -120,6 +126,7 @@ void SliceGuess(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds
   o.max_iterations = opt.max_iterations;
   s.slice_node.resize(nx);
   s.slice_face.resize(nx - 1);
+  s.slice_rho_h_old.resize(nx);
   Reynolds1DInput in1;
   in1.h_node_m = s.slice_node;
   in1.h_face_m = s.slice_face;
@@ -128,10 +135,14 @@ void SliceGuess(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds
   in1.p_combustion_Pa = in.p_combustion_Pa;
   in1.p_crankcase_Pa = in.p_crankcase_Pa;
   in1.temperature_K = in.temperature_K;
+  in1.dt_s = in.dt_s;
+  if (in.dt_s > 0.0) in1.rho_h_old_kg_m2 = s.slice_rho_h_old;
   s.slice.warm = false;
   for (int j = 0; j < g.nphi(); ++j) {
     if (g.gap_column[j]) continue;
     for (int i = 0; i < nx; ++i) s.slice_node[i] = in.h_node_m[g.Index(i, j)];
+    if (in.dt_s > 0.0)
+      for (int i = 0; i < nx; ++i) s.slice_rho_h_old[i] = in.rho_h_old_kg_m2[g.Index(i, j)];
     for (int i = 0; i + 1 < nx; ++i)
       s.slice_face[i] = in.h_xface_m.empty() ? 0.5 * (s.slice_node[i] + s.slice_node[i + 1])
                                              : in.h_xface_m[j * (nx - 1) + i];
@@ -217,12 +228,10 @@ Reynolds2DSummary SolveActiveSet(const Grid2D& g, const lubricant::Lubricant& oi
       const int nx = s.nx, nphi = s.nphi;
       for (int q = 0; q < nu; ++q) {
         const int node = s.node_of[q], i = node % nx, j = node / nx;
-        const int fw = j * (nx - 1) + i - 1;
         const double* p = ws.p_Pa.data();
         s.residual[q] = s.j_c[q] * p[node] + s.j_w[q] * p[node - 1] + s.j_e[q] * p[node + 1] +
                         s.j_s[q] * p[((j + nphi - 1) % nphi) * nx + i] +
-                        s.j_n[q] * p[((j + 1) % nphi) * nx + i] +
-                        (s.couette_x[fw + 1] - s.couette_x[fw]);
+                        s.j_n[q] * p[((j + 1) % nphi) * nx + i] + s.source[q];
       }
     }
     double r_max = 0.0, scale = scale0;
@@ -296,11 +305,10 @@ Reynolds2DSummary SolveSor(const Grid2D& g, const lubricant::Lubricant& oil,
     for (int q = 0; q < nu; ++q) s.p_prev[q] = p[s.node_of[q]];
     for (int q = 0; q < nu; ++q) {
       const int node = s.node_of[q], i = node % nx, j = node / nx;
-      const int fw = j * (nx - 1) + i - 1;
       const double off = s.j_w[q] * p[node - 1] + s.j_e[q] * p[node + 1] +
                          s.j_s[q] * p[((j + nphi - 1) % nphi) * nx + i] +
                          s.j_n[q] * p[((j + 1) % nphi) * nx + i];
-      const double gs = (-(s.couette_x[fw + 1] - s.couette_x[fw]) - off) / s.j_c[q];
+      const double gs = (-s.source[q] - off) / s.j_c[q];
       p[node] = std::max(p_cav, (1.0 - w) * p[node] + w * gs);
     }
     r.change = RelativeChange(ws, s, p_cav);

@@ -304,6 +304,60 @@ TEST(Reynolds2D, LineBicgstabStepMatchesDirectPiezoviscous) {
   ExpectLineBicgstabMatchesDirect(PiezoviscousOil(), true);
 }
 
+TEST(Reynolds2D, UniformSqueezeFilmReproduces1D) {
+  // Implicit-Euler squeeze (film closing by 20 nm in 50 µs) on a uniform
+  // film: each column is the 1D squeeze solution, for both linear solvers.
+  const auto oil = PiezoviscousOil();
+  const Grid2D g(kWidth, 121, kRadius, 24);
+  const auto prof = Profile(g.x);
+  const auto h = ComposeFilm(g, prof, kHm, {});
+  const auto h_old = ComposeFilm(g, prof, kHm + 20e-9, {});
+  const auto iso = oil.AtTemperature(373.15);
+  double rho0, drho;
+  iso.Density(kPcav, &rho0, &drho);
+  std::vector<double> rho_h_old;
+  for (double v : h_old) rho_h_old.push_back(rho0 * v);
+  auto in = Input2D(h);
+  in.dt_s = 5e-5;
+  in.rho_h_old_kg_m2 = rho_h_old;
+  std::vector<double> node(h.begin(), h.begin() + g.nx()), face, old1(rho_h_old.begin(), rho_h_old.begin() + g.nx());
+  for (int i = 0; i + 1 < g.nx(); ++i) face.push_back(0.5 * (node[i] + node[i + 1]));
+  Reynolds1DInput in1;
+  in1.h_node_m = node;
+  in1.h_face_m = face;
+  in1.entrainment_m_s = kU;
+  in1.sliding_m_s = 2 * kU;
+  in1.p_combustion_Pa = kPc;
+  in1.p_crankcase_Pa = kPl;
+  in1.temperature_K = 373.15;
+  in1.dt_s = in.dt_s;
+  in1.rho_h_old_kg_m2 = old1;
+  ReynoldsOptions o1;
+  o1.cavitation_pressure_Pa = kPcav;
+  Reynolds1DWorkspace ws1;
+  ASSERT_TRUE(SolveReynolds1D(g.x, oil, o1, in1, ws1).converged);
+  double w1 = 0.0;
+  for (int i = 0; i < g.nx(); ++i) w1 += (i == 0 || i == g.nx() - 1 ? 0.5 : 1.0) * (ws1.p_Pa[i] - kPcav);
+  w1 *= g.x.dx_m;
+  std::vector<double> steady;
+  Solve1D(g.x, oil, node, &steady);
+  for (auto solver : {LinearSolver2D::kDirect, LinearSolver2D::kLineBicgstab}) {
+    auto o = Options2D();
+    o.linear_solver = solver;
+    Reynolds2DWorkspace ws;
+    ASSERT_TRUE(SolveReynolds2D(g, oil, o, in, ws).converged);
+    const auto w = LoadPerLength(g, ws, kPcav);
+    for (int j = 0; j < g.nphi(); ++j) EXPECT_REL_NEAR(w[j], w1, 1e-3);
+  }
+  double w_steady = 0.0;
+  for (int i = 0; i < g.nx(); ++i) w_steady += (i == 0 || i == g.nx() - 1 ? 0.5 : 1.0) * (steady[i] - kPcav);
+  EXPECT_GT(w1, w_steady * g.x.dx_m);  // the closing film carries more
+  auto bad = in;
+  bad.rho_h_old_kg_m2 = std::span<const double>(rho_h_old).first(10);
+  Reynolds2DWorkspace ws;
+  EXPECT_THROW(SolveReynolds2D(g, oil, Options2D(), bad, ws), InputError);
+}
+
 TEST(Reynolds2D, WarmStartConvergesInFewIterations) {
   const auto oil = IsoviscousOil();
   const Grid2D g(kWidth, 101, kRadius, 60);

@@ -1,8 +1,8 @@
 #pragma once
 // 2D Reynolds equation of the ring–liner conjunction over (x, y = Rφ)
 // (SPEC §5, seed Eq. 18 with the circumferential term):
-//   ∂x(ρh³/(12η) ∂x p) + ∂y(ρh³/(12η) ∂y p) = u ∂x(ρh),
-// steady, finite volumes on Grid2D (5-point stencil, periodic in φ),
+//   ∂x(ρh³/(12η) ∂x p) + ∂y(ρh³/(12η) ∂y p) = u ∂x(ρh) + ∂t(ρh),
+// steady or implicit Euler in time, finite volumes on Grid2D (5-point stencil, periodic in φ),
 // Dirichlet p_c / p_l on the face edges and the gap pressure in the ring-gap
 // sector (seed Eq. 35), ρ(p), η(p) and shear thinning as the 1D solver
 // (node properties from lubricant::IsothermalOil), and Swift–Stieber
@@ -63,6 +63,10 @@ struct Reynolds2DInput {
   double p_combustion_Pa = 0.0;   ///< edge pressure at x-node 0 (p_c) [Pa]
   double p_crankcase_Pa = 0.0;    ///< edge pressure at x-node nx−1 (p_l) [Pa]
   double temperature_K = 313.15;  ///< oil temperature [K]
+  /// Squeeze ∂t(ρh) ≈ (ρh − rho_h_old)/Δt (implicit Euler, as 1D). dt_s = 0:
+  /// steady, rho_h_old unused.
+  double dt_s = 0.0;
+  std::span<const double> rho_h_old_kg_m2;  ///< ρh of the previous step per node, size nx·n_phi [kg/m²]
 };
 
 struct Reynolds2DSummary {
