@@ -219,7 +219,9 @@ CalibrationResult Calibrate(const ParameterSet& parameters, const std::vector<Ca
   LogCallback log(model, &result.log, callbacks);
   ceres::Solver::Options solver;
   solver.minimizer_type = ceres::TRUST_REGION;
-  solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  solver.trust_region_strategy_type = options.trust_region == TrustRegion::kDogleg
+                                          ? ceres::DOGLEG
+                                          : ceres::LEVENBERG_MARQUARDT;
   solver.linear_solver_type = ceres::DENSE_QR;
   solver.max_num_iterations = options.max_iterations;
   solver.function_tolerance = options.function_tolerance;

@@ -79,13 +79,14 @@ CalibrationSetup ReadCalibrationSection(const ProblemDocument& document) {
   const Section cal = top.Sub("calibration");
   if (!cal.present())
     throw InputError(file, 0, "calibration", "the problem has no [calibration] section (docs/formats.md)");
-  cal.CheckKeys({"loss", "loss_scale", "max_iterations", "function_tolerance", "gradient_tolerance",
+  cal.CheckKeys({"trust_region", "loss", "loss_scale", "max_iterations", "function_tolerance", "gradient_tolerance",
                  "parameter_tolerance", "difference_step", "threads", "inner_load_tolerance",
                  "identifiability_threshold", "max_relative_std_error", "correlation_warning",
                  "parameter", "trace"});
   const toml::table* table = root.get("calibration")->as_table();
 
   inverse::CalibrationOptions o;
+  cal.ReadEnum("trust_region", &o.trust_region);
   cal.ReadEnum("loss", &o.loss);
   if (auto v = cal.Number("loss_scale", detail::kPositive)) o.loss_scale = *v;
   cal.ReadInt("max_iterations", 1, &o.max_iterations);

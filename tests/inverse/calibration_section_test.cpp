@@ -42,7 +42,8 @@ std::string ErrorOf(const std::string& text) {
 
 TEST(CalibrationSection, ReadsParametersTracesAndOptions) {
   const std::string text = Replaced(
-      Replaced(Base(), "max_iterations = 20", "max_iterations = 7\nloss = \"huber\"\nloss_scale = 2.5"),
+      Replaced(Base(), "max_iterations = 20",
+               "max_iterations = 7\nloss = \"huber\"\nloss_scale = 2.5\ntrust_region = \"dogleg\""),
       "file = \"twin_1500rpm.csv\"",
       "file = \"twin_1500rpm.csv\"\nset = { \"engine.speed_rpm\" = 1200.0 }\nfit_phase = true\nphase_limit_deg = 3.0\n"
       "fit_offset = true\nsigma_N = 0.4");
@@ -50,6 +51,7 @@ TEST(CalibrationSection, ReadsParametersTracesAndOptions) {
   EXPECT_EQ(s.options.max_iterations, 7);
   EXPECT_EQ(s.options.loss, inverse::RobustLoss::kHuber);
   EXPECT_EQ(s.options.loss_scale, 2.5);
+  EXPECT_EQ(s.options.trust_region, inverse::TrustRegion::kDogleg);
   ASSERT_EQ(s.parameters.size(), 1u);
   EXPECT_EQ(s.parameters[0].path, "ring.tangential_tension_N");
   EXPECT_EQ(s.parameters[0].initial, 8.0);
@@ -148,6 +150,7 @@ TEST(CalibrationSection, DocumentedDefaultsMatchTheOptionsStruct) {
   const inverse::CalibrationOptions o;
   using validation::FormatNumber;
   const std::map<std::string, std::string> code = {
+      {"trust_region", "`\"" + std::string(ToString(o.trust_region)) + "\"`"},
       {"loss", "`\"" + std::string(ToString(o.loss)) + "\"`"},
       {"loss_scale", FormatNumber(o.loss_scale)},
       {"max_iterations", std::to_string(o.max_iterations)},

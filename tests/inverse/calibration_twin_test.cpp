@@ -102,3 +102,25 @@ TEST(CalibrationTwin, CovarianceIsScaledByTheResidualVarianceWithoutSigma) {
 
 }  // namespace
 }  // namespace ringsim::inverse
+
+namespace ringsim::inverse {
+namespace {
+
+// The trust-region strategy is a choice, not a different answer.
+TEST(CalibrationTwin, DoglegReachesTheLevenbergMarquardtFit) {
+  const io::ProblemDocument truth = TwinDocument();
+  ParameterSet set({Free("ring.tangential_tension_N", 8.0, 2.0, 40.0),
+                    Free("contact.boundary_shear_coefficient", 0.2, 0.01, 1.0)},
+                   truth);
+  const std::vector<CalibrationTrace> traces{TwinTrace(truth, 0.3, 21, 8.0)};
+  CalibrationOptions lm, dogleg;
+  dogleg.trust_region = TrustRegion::kDogleg;
+  const CalibrationResult a = Calibrate(set, traces, lm);
+  const CalibrationResult b = Calibrate(set, traces, dogleg);
+  ASSERT_TRUE(b.summary.usable) << b.summary.message;
+  for (int k = 0; k < 2; ++k)
+    EXPECT_NEAR(a.parameters[k].value, b.parameters[k].value, 0.05 * a.parameters[k].std_error) << set[k].path;
+}
+
+}  // namespace
+}  // namespace ringsim::inverse

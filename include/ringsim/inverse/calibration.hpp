@@ -23,8 +23,11 @@
 namespace ringsim::inverse {
 
 enum class RobustLoss { kNone, kHuber, kCauchy, kSoftL1 };
+/// Ceres' trust-region strategy.
+enum class TrustRegion { kLevenbergMarquardt, kDogleg };
 
 struct CalibrationOptions {
+  TrustRegion trust_region = TrustRegion::kLevenbergMarquardt;
   RobustLoss loss = RobustLoss::kNone;
   /// Residual size (in σ) beyond which a robust loss discounts a sample [-].
   double loss_scale = 3.0;

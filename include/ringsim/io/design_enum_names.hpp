@@ -44,4 +44,12 @@ struct EnumNames<inverse::RobustLoss> {
       {{E::kNone, "none"}, {E::kHuber, "huber"}, {E::kCauchy, "cauchy"}, {E::kSoftL1, "soft_l1"}}};
 };
 
+// [calibration] trust_region = …
+template <>
+struct EnumNames<inverse::TrustRegion> {
+  using E = inverse::TrustRegion;
+  static constexpr std::array<EnumEntry<E>, 2> entries{
+      {{E::kLevenbergMarquardt, "levenberg_marquardt"}, {E::kDogleg, "dogleg"}}};
+};
+
 }  // namespace ringsim::io
