@@ -1,5 +1,5 @@
 // `ringsim check PROBLEM`: validate a problem file, and its study sections
-// ([calibration], [optimisation]) and [section] when it has them, without running anything.
+// ([calibration], [optimisation], [sweep]) and [section] when it has them, without running anything.
 #include <cstdio>
 #include <string>
 
@@ -10,6 +10,7 @@
 #include "ringsim/io/problem_document.hpp"
 #include "ringsim/io/problem_loader.hpp"
 #include "ringsim/io/section_setup.hpp"
+#include "ringsim/io/sweep_section.hpp"
 
 namespace ringsim::cli {
 
@@ -29,6 +30,11 @@ int RunCheck(const std::string& path, bool quiet) {
       const inverse::DesignStudy study = io::ReadOptimisationSection(document);
       studies += ", [optimisation]: " + std::to_string(study.variables.size()) + " variables, " +
                  std::to_string(study.points.size()) + " operating points";
+    }
+    if (document.Has("sweep")) {
+      const inverse::SweepStudy study = io::ReadSweepSection(document);
+      studies += ", [sweep]: " + std::to_string(study.paths.size()) + " inputs, " +
+                 std::to_string(study.points.size()) + " points";
     }
     if (document.Has("section")) {
       const io::SectionSetup setup = io::ReadSectionSetup(document, problem);

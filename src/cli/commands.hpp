@@ -42,6 +42,17 @@ struct CalibrateArgs {
 };
 int RunCalibrate(const CalibrateArgs& args);
 
+/// `ringsim sweep`: the [sweep] grid or list of the problem.
+struct SweepArgs {
+  std::string problem;
+  std::string out_dir;  ///< "" → out/<problem name>_sweep
+  int threads = -1;     ///< < 0: [sweep] threads
+  bool resume = false;  ///< skip the points of DIR/sweep.partial.csv
+  bool json = false;
+  bool quiet = false;
+};
+int RunSweep(const SweepArgs& args);
+
 /// `ringsim synthesize`: a synthetic friction trace (inverse::SyntheticTrace).
 struct SynthesizeArgs {
   std::string problem;

@@ -63,7 +63,17 @@ int main(int argc, char** argv) {
   section->add_flag("--json", sec.json, "Print section.json on stdout");
   section->add_flag("-q,--quiet", sec.quiet, "No progress on stderr");
 
+  ringsim::cli::SweepArgs swp;
+  auto* sweep = app.add_subcommand("sweep", "Simulate every point of the [sweep] grid or list; write sweep.csv");
+  sweep->add_option("problem", swp.problem, "Problem file (TOML) with a [sweep] section")->required();
+  sweep->add_option("-o,--output", swp.out_dir, "Output folder (default out/<problem name>_sweep)");
+  sweep->add_option("--threads", swp.threads, "Threads (default: [sweep] threads; 0 = all cores)")->check(CLI::NonNegativeNumber);
+  sweep->add_flag("--resume", swp.resume, "Keep the finished points of <output>/sweep.partial.csv");
+  sweep->add_flag("--json", swp.json, "Print a JSON summary on stdout");
+  sweep->add_flag("-q,--quiet", swp.quiet, "No progress on stderr");
+
   CLI11_PARSE(app, argc, argv);
+  if (sweep->parsed()) return ringsim::cli::RunSweep(swp);
   if (section->parsed()) return ringsim::cli::RunSection(sec);
   if (calibrate->parsed()) return ringsim::cli::RunCalibrate(cal);
   if (synthesize->parsed()) return ringsim::cli::RunSynthesize(syn);

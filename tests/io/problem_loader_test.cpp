@@ -26,7 +26,8 @@ constexpr const char* kShipped[] = {"seed_engine_1000rpm",       "seed_engine_15
                                     "seed_engine_2000rpm",       "seed_engine_1500rpm_trace",
                                     "analytic_parabolic_ring",   "optimise_profile",
                                     "calibrate_seed_engine",     "seed_engine_1500rpm_jfo",
-                                    "starved_ring",              "coated_ring_section"};
+                                    "starved_ring",              "coated_ring_section",
+                                    "sweep_tension_crown"};
 
 class ShippedProblem : public ::testing::TestWithParam<const char*> {};
 
