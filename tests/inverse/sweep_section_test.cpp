@@ -76,11 +76,11 @@ TEST(SweepSection, GridOfValuesLinspaceAndLogspace) {
   EXPECT_EQ(s.options.threads, 2);
   EXPECT_EQ(s.paths, (std::vector<std::string>{"ring.tangential_tension_N", "ring.profile.crown_height_um",
                                                "contact.boundary_shear_coefficient"}));
-  ASSERT_EQ(s.points.size(), 12u);
+  ASSERT_EQ(s.points.size(), 18u);
   EXPECT_EQ(s.points[0], (std::vector<double>{8, 5, 0.01}));
   EXPECT_NEAR(s.points[1][2], 0.1, 1e-15);
-  EXPECT_EQ(s.points[5], (std::vector<double>{8, 15, 1}));
-  EXPECT_EQ(s.points[11], (std::vector<double>{12, 15, 1}));
+  EXPECT_EQ(s.points[5], (std::vector<double>{8, 10, 1}));
+  EXPECT_EQ(s.points[17], (std::vector<double>{12, 15, 1}));
 }
 
 TEST(SweepSection, ListOfPointsFillsUnsetPathsFromTheProblem) {
@@ -96,7 +96,8 @@ TEST(SweepSection, ListOfPointsFillsUnsetPathsFromTheProblem) {
 TEST(SweepSection, BadSections) {
   ExpectError("", "s.toml:15: sweep.axis: needs [[sweep.axis]] blocks (a grid) or [[sweep.point]] blocks (a list)");
   ExpectError("[[sweep.axis]]\npath = \"ring.no_such_key\"\nvalues = [1]\n",
-              "s.toml:17: sweep.axis[1].path: \"ring.no_such_key\" is not a key of [ring] (docs/formats.md)");
+              "s.toml:17: sweep.axis[1].path: \"ring.no_such_key\" is not a key of this problem (format 1 keys "
+              "of the selected models: docs/formats.md)");
   ExpectError("[[sweep.axis]]\npath = \"ring.tangential_tension_N\"\nlower = 5\nupper = 9\ncount = 0\n",
               "s.toml:20: sweep.axis[1].count: 0 must be >= 1");
   ExpectError("[[sweep.axis]]\npath = \"ring.tangential_tension_N\"\nlower = 9\nupper = 9\ncount = 2\n",
@@ -107,7 +108,9 @@ TEST(SweepSection, BadSections) {
               "log_scale = true\n",
               "s.toml:21: sweep.axis[1].log_scale: needs lower > 0, but lower = 0");
   ExpectError("[[sweep.point]]\nset = { \"ring.no_such_key\" = 1 }\n",
-              "s.toml:17: sweep.point[1].set.ring.no_such_key: 1: is not a key of [ring] (docs/formats.md)");
+              "s.toml:17: sweep.point[1].set.ring.no_such_key: 1: unknown key in [ring]; allowed keys are "
+              "face_width_mm, radial_width_mm, youngs_modulus_GPa, poisson_ratio, density_kg_m3, "
+              "tangential_tension_N (and the sections profile)");
 }
 
 }  // namespace
