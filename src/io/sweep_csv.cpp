@@ -33,15 +33,20 @@ std::string SweepCsvHeader(const inverse::SweepStudy& study) {
 }
 
 std::string SweepCsvRow(const inverse::SweepStudy& study, int index, const inverse::SweepOutcome& o) {
+  // Built by appending (GCC 12 warns -Wrestrict on "lit" + string&&).
   std::string r = std::to_string(index);
-  for (double v : study.points.at(static_cast<std::size_t>(index))) r += "," + detail::FormatNumber(v);
-  auto add = [&](double v) { r += "," + (o.ok ? detail::FormatNumber(v) : std::string()); };
-  add(o.cycle_mean_power_W);
-  add(o.fmep_Pa);
-  for (double h : o.h_min_um) add(h);
-  add(o.asperity_load_max_N);
-  add(o.oil_flow_max_g_s);
-  return r + (o.ok ? ",ok," : ",failed,") + Quoted(o.message) + "\n";
+  auto add = [&](double v, bool known) {
+    r += ',';
+    if (known) r += detail::FormatNumber(v);
+  };
+  for (double v : study.points.at(static_cast<std::size_t>(index))) add(v, true);
+  add(o.cycle_mean_power_W, o.ok);
+  add(o.fmep_Pa, o.ok);
+  for (double h : o.h_min_um) add(h, o.ok);
+  add(o.asperity_load_max_N, o.ok);
+  add(o.oil_flow_max_g_s, o.ok);
+  r += o.ok ? ",ok," : ",failed,";
+  return r + Quoted(o.message) + "\n";
 }
 
 bool SweepRowFailed(const std::string& line) { return line.find(",failed,\"") != std::string::npos; }
@@ -75,7 +80,10 @@ std::map<int, std::string> ReadSweepPartial(const std::string& path, const inver
     // A row must carry the inputs it was run with: a changed grid makes a
     // stale checkpoint, which must not slip into the results.
     std::string inputs_prefix = std::to_string(index);
-    for (double v : study.points[static_cast<std::size_t>(index)]) inputs_prefix += "," + detail::FormatNumber(v);
+    for (double v : study.points[static_cast<std::size_t>(index)]) {
+      inputs_prefix += ',';
+      inputs_prefix += detail::FormatNumber(v);
+    }
     if (line.compare(0, inputs_prefix.size(), inputs_prefix) != 0 || line[inputs_prefix.size()] != ',')
       throw InputError(path, line_no, "index", "the row's inputs differ from point " + std::to_string(index) +
                                                    " of this sweep; remove the checkpoint");
