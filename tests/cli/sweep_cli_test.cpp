@@ -93,6 +93,18 @@ TEST(SweepCli, CheckpointOfAnotherSweepIsRefused) {
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_NE(r.out.find("another sweep"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "o" / "sweep.csv"));
+
+  // Same header, but a row run at other inputs (the grid was edited since).
+  std::ofstream(dir / "o" / "sweep.partial.csv")
+      << "index,ring.tangential_tension_N,ring.profile.crown_height_um,cycle_mean_power_W,fmep_Pa,"
+         "h_min_intake_um,h_min_compression_um,h_min_power_um,h_min_exhaust_um,asperity_load_max_N,"
+         "oil_flow_max_g_s,status,message\n"
+         "1,-1,10,,,,,,,,,failed,\"x\"\n";
+  const auto stale = RunCli("sweep " + problem.string() + " -q --resume -o " + (dir / "o").string(), true);
+  EXPECT_EQ(stale.code, 2) << stale.out;
+  EXPECT_NE(stale.out.find("sweep.partial.csv:2: index: the row's inputs differ from point 1"), std::string::npos)
+      << stale.out;
+  EXPECT_FALSE(fs::exists(dir / "o" / "sweep.csv"));
   fs::remove_all(dir);
 }
 
