@@ -84,6 +84,22 @@ TEST(SweepCli, ThreadsResumeAndFailedPoints) {
   fs::remove_all(dir);
 }
 
+TEST(SweepCli, SolverErrorIsARowWithItsReason) {
+  // A load tolerance below round-off: the radial balance cannot converge.
+  const fs::path dir = FreshTempDir("sweep_solver");
+  const fs::path problem = WriteProblem(
+      dir, "\n[sweep]\n[[sweep.axis]]\npath = \"solver.load_tolerance\"\nvalues = [1e-7, 1e-17]\n");
+  const auto r = RunCli("sweep " + problem.string() + " -q --json -o " + (dir / "o").string());
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("\"failed\": 1"), std::string::npos) << r.out;
+  const auto lines = Lines(Slurp(dir / "o" / "sweep.csv"));
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_NE(lines[1].find(",ok,"), std::string::npos) << lines[1];
+  EXPECT_EQ(lines[2].rfind("1,1e-17,,,,,,,,,failed,\"solver error: crank angle ", 0), 0u) << lines[2];
+  EXPECT_NE(lines[2].find("radial balance not converged"), std::string::npos) << lines[2];
+  fs::remove_all(dir);
+}
+
 TEST(SweepCli, CheckpointOfAnotherSweepIsRefused) {
   const fs::path dir = FreshTempDir("sweep_stale");
   const fs::path problem = WriteProblem(dir, kGrid);
