@@ -32,11 +32,6 @@ Nuisance NuisanceOf(const CalibrationTrace& t) {
   return n;
 }
 
-// σ of sample j: the file's column, else the trace's option, else 1 N.
-double SigmaOf(const CalibrationTrace& t, std::size_t j) {
-  if (!t.measured.sigma_N.empty()) return t.measured.sigma_N[j];
-  return t.sigma_N > 0.0 ? t.sigma_N : 1.0;
-}
 
 // The slope of a piecewise-linear trace at θ, as the secant over one crank
 // step: continuous in θ, so Ceres sees a smooth phase derivative.
@@ -194,7 +189,7 @@ CalibrationResult Calibrate(const ParameterSet& parameters, const std::vector<Ca
     const Nuisance nu = NuisanceOf(trace);
     for (std::size_t j = 0; j < trace.measured.crank_deg.size(); ++j) {
       auto* cost = new SampleResidual(&model, t, nu, trace.measured.crank_deg[j],
-                                      trace.measured.friction_N[j], SigmaOf(trace, j), n);
+                                      trace.measured.friction_N[j], trace.SigmaOf(j), n);
       if (nu.size() > 0)
         problem.AddResidualBlock(cost, loss.get(), x.data(), nuisance[t].data());
       else

@@ -101,16 +101,14 @@ void FitStatistics(const ParameterSet& parameters, const std::vector<Calibration
     const CalibrationTrace& trace = traces[t];
     const double phase = trace.fit_phase ? nuisance[t][0] : 0.0;
     const double offset = trace.fit_offset ? nuisance[t].back() : 0.0;
-    unweighted = unweighted || (trace.measured.sigma_N.empty() && !(trace.sigma_N > 0.0));
+    unweighted = unweighted || trace.unweighted();
     TraceFit fit;
     fit.name = trace.name;
     double trace_r2 = 0.0;
     for (std::size_t j = 0; j < trace.measured.crank_deg.size(); ++j) {
       const double angle = trace.measured.crank_deg[j];
       const double model_N = model->friction(t).At(angle + phase) + offset;
-      const double sigma = !trace.measured.sigma_N.empty() ? trace.measured.sigma_N[j]
-                           : trace.sigma_N > 0.0            ? trace.sigma_N
-                                                            : 1.0;
+      const double sigma = trace.SigmaOf(j);
       const double r = model_N - trace.measured.friction_N[j];
       fit.crank_deg.push_back(angle);
       fit.measured_N.push_back(trace.measured.friction_N[j]);

@@ -68,6 +68,13 @@ struct CalibrationTrace {
   bool fit_phase = false;             ///< free φ_t
   double phase_limit_deg = 5.0;       ///< |φ_t| ≤ this [°]
   bool fit_offset = false;            ///< free c_t
+  /// σ of sample j [N]: the file's sigma_N, else sigma_N above, else 1 N.
+  double SigmaOf(std::size_t j) const {
+    if (!measured.sigma_N.empty()) return measured.sigma_N[j];
+    return sigma_N > 0.0 ? sigma_N : 1.0;
+  }
+  /// No σ given at all: residuals in N, covariance scaled by s².
+  bool unweighted() const { return measured.sigma_N.empty() && !(sigma_N > 0.0); }
 };
 
 struct ParameterEstimate {
