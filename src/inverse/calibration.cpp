@@ -32,7 +32,6 @@ Nuisance NuisanceOf(const CalibrationTrace& t) {
   return n;
 }
 
-
 // The slope of a piecewise-linear trace at θ, as the secant over one crank
 // step: continuous in θ, so Ceres sees a smooth phase derivative.
 double Slope(const CrankTrace& f, double crank_deg) {
