@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "minimal_problem.hpp"
 #include "ringsim/common/input_error.hpp"
 #include "ringsim/inverse/sweep.hpp"
 #include "ringsim/io/problem_document.hpp"
@@ -15,20 +16,7 @@ namespace {
 
 // Line numbers are part of the tests: the [sweep] section starts at line 15.
 const std::string kProblem =
-    "format = 1\n"                          // 1
-    "[engine]\n"                            // 2
-    "bore_mm = 89.04\n"                     // 3
-    "stroke_mm = 88.9\n"                    // 4
-    "conrod_mm = 145.5\n"                   // 5
-    "speed_rpm = 1500\n"                    // 6
-    "[ring]\n"                              // 7
-    "face_width_mm = 1.2\n"                 // 8
-    "tangential_tension_N = 12\n"           // 9
-    "[ring.profile]\n"                      // 10
-    "crown_height_um = 10\n"                // 11
-    "[oil]\n"                               // 12
-    "kinematic_viscosity_40C_cSt = 60\n"    // 13
-    "kinematic_viscosity_100C_cSt = 9.6\n"  // 14
+    ringsim::testing::kMinimalProblem +  // lines 1–14
     "[sweep]\n";                            // 15
 
 inverse::SweepStudy Read(const std::string& sweep) {

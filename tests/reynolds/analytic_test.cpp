@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ringsim/reynolds/reynolds1d.hpp"
+#include "reynolds_test_util.hpp"
 #include "tolerance.hpp"
 
 namespace ringsim::reynolds {
@@ -17,34 +18,8 @@ namespace {
 constexpr double kEta = 0.01;    // Pa·s
 constexpr double kRho = 850.0;   // kg/m³
 
-lubricant::Lubricant IsoviscousOil() {
-  lubricant::OilSpec s;
-  s.viscosity_model = lubricant::ViscosityModel::kIsoviscous;
-  s.isoviscous_Pa_s = kEta;
-  s.density_model = lubricant::DensityModel::kConstant;
-  s.density_kg_m3 = kRho;
-  return lubricant::Lubricant(s);
-}
-
-/// A film h(x) on a grid, with its face values.
-struct Film {
-  Grid1D grid;
-  std::vector<double> node, face;
-  template <class F>
-  Film(double width, int nodes, F&& h) : grid(width, nodes) {
-    for (double x : grid.x_m) node.push_back(h(x));
-    for (double x : grid.x_face_m) face.push_back(h(x));
-  }
-  Reynolds1DInput Input(double u, double p_edges) const {
-    Reynolds1DInput in;
-    in.h_node_m = node;
-    in.h_face_m = face;
-    in.entrainment_m_s = u;
-    in.sliding_m_s = 2.0 * u;
-    in.p_combustion_Pa = in.p_crankcase_Pa = p_edges;
-    return in;
-  }
-};
+lubricant::Lubricant IsoviscousOil() { return testing::IsoviscousOil(kEta, kRho); }
+using testing::Film;
 
 double Load(const Film& f, const std::vector<double>& p, double p_ref, bool positive_only = false) {
   const int n = f.grid.nodes();
