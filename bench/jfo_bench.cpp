@@ -3,9 +3,7 @@
 // comes from one run on one machine.
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-
-#include "ringsim/cycle/simulator.hpp"
+#include "cycle_timing.hpp"
 #include "ringsim/io/problem_loader.hpp"
 
 namespace {
@@ -16,21 +14,7 @@ void RunCycle(benchmark::State& state, ringsim::reynolds::Cavitation cavitation)
   p.reynolds.cavitation = cavitation;
   p.cycle.crank_step_deg = 0.5;
   p.reynolds.nodes = static_cast<int>(state.range(0));
-  const double steps_per_cycle = std::round(720.0 / p.cycle.crank_step_deg);
-  double cycles = 0.0, solves = 0.0, runs = 0.0;
-  for (auto _ : state) {
-    const auto r = ringsim::cycle::SimulateCycle(p);
-    // Cycles simulated, counted in crank steps (as BM_RigidCycle).
-    const double steps = std::round(r.summary.total_reynolds_solves / r.summary.mean_reynolds_solves);
-    cycles += steps / steps_per_cycle;
-    solves += r.summary.mean_reynolds_solves;
-    runs += 1.0;
-    benchmark::DoNotOptimize(r.summary.fmep_Pa);
-  }
-  state.counters["cycles_per_run"] = cycles / runs;
-  state.counters["s_per_cycle"] =
-      benchmark::Counter(cycles, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["solves_per_step"] = solves / runs;
+  ringsim::bench::TimeCycles(state, p);
 }
 
 void BM_CycleSwiftStieber(benchmark::State& state) {

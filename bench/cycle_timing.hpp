@@ -1,0 +1,33 @@
+#pragma once
+// Shared by the cycle benchmarks: runs SimulateCycle on `p` and reports
+// cycles_per_run, s_per_cycle and solves_per_step.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "ringsim/cycle/simulator.hpp"
+
+namespace ringsim::bench {
+
+inline void TimeCycles(benchmark::State& state, const cycle::Problem& p) {
+  const double steps_per_cycle = std::round(720.0 / p.cycle.crank_step_deg);
+  double cycles = 0.0, solves = 0.0, runs = 0.0;
+  for (auto _ : state) {
+    const auto r = cycle::SimulateCycle(p);
+    // Cycles simulated, counted in crank steps: the cycles until periodic
+    // plus the one step of the next cycle that proves it (counting that
+    // step as a whole cycle would flatter the time per cycle by ~1.5×).
+    const double steps = std::round(r.summary.total_reynolds_solves / r.summary.mean_reynolds_solves);
+    cycles += steps / steps_per_cycle;
+    solves += r.summary.mean_reynolds_solves;
+    runs += 1.0;
+    benchmark::DoNotOptimize(r.summary.fmep_Pa);
+  }
+  state.counters["cycles_per_run"] = cycles / runs;
+  // Seconds per simulated cycle (kIsRate|kInvert divides elapsed time by the count).
+  state.counters["s_per_cycle"] =
+      benchmark::Counter(cycles, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["solves_per_step"] = solves / runs;
+}
+
+}  // namespace ringsim::bench
