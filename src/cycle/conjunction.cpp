@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "conjunction2d.hpp"
+
 namespace ringsim::cycle {
 
 ConjunctionModel::ConjunctionModel(const Problem& problem)
@@ -25,6 +27,36 @@ ConjunctionModel::ConjunctionModel(const Problem& problem)
   std::vector<double> weights(s_node_.size(), grid_.dx_m);  // trapezoid rule
   weights.front() = weights.back() = 0.5 * grid_.dx_m;
   face_asperity_ = contact::FaceAsperityLoad(asperity_, s_node_, std::move(weights));
+  if (two_d()) Setup2D();
+}
+
+void ConjunctionModel::Setup2D() {
+  // SPEC §3 and §6: φ from the gap centre; the gap sector is open to the
+  // gas (seed Eq. 35); the rigid ring is round, so the film reference Δ(φ)
+  // is the bore deviation, shifted to zero at the ring's tightest column.
+  reynolds::RingGap gap;
+  gap.width_m = problem_.ring.gap_width_m;
+  grid2d_ = reynolds::Grid2D(problem_.ring.face_width_m, problem_.reynolds.nodes, 0.5 * problem_.engine.bore_m,
+                             problem_.film.phi_nodes, gap);
+  const int nphi = grid2d_.nphi();
+  column_offset_.resize(nphi);
+  ring_columns_.clear();
+  for (int j = 0; j < nphi; ++j) {
+    column_offset_[j] = problem_.bore.Deviation_m(grid2d_.phi_rad[j]);
+    if (!grid2d_.gap_column[j]) ring_columns_.push_back(j);
+  }
+  double lowest = INFINITY;
+  for (int j : ring_columns_) lowest = std::min(lowest, column_offset_[j]);
+  for (double& d : column_offset_) d = std::max(0.0, d - lowest);
+  const auto& r = problem_.reynolds;
+  options2d_.method = r.method == reynolds::Method::kSor ? reynolds::Method2D::kSor : reynolds::Method2D::kActiveSet;
+  options2d_.cavitation_pressure_Pa = r.cavitation_pressure_Pa;
+  options2d_.tolerance = r.tolerance;
+  options2d_.max_iterations = r.max_iterations;
+  options2d_.linear_solver = problem_.film.linear_solver;
+  options2d_.sor_relaxation = r.sor_relaxation;
+  options2d_.sor_tolerance = r.sor_tolerance;
+  options2d_.sor_max_sweeps = r.sor_max_sweeps;
 }
 
 namespace {
@@ -53,6 +85,7 @@ double Integrate(int n, double dx, F&& f) {
 
 ConjunctionLoads SolveConjunctionLoads(const ConjunctionModel& model, const ConjunctionCondition& c,
                                        double h_min_m, bool want_slope, ConjunctionWorkspace& ws) {
+  if (model.two_d()) return SolveConjunctionLoads2D(model, c, h_min_m, want_slope, ws);
   const auto& g = model.grid();
   const int n = g.nodes();
   ws.h_node_m.resize(n);
@@ -105,6 +138,12 @@ ConjunctionLoads SolveConjunctionLoads(const ConjunctionModel& model, const Conj
 ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
                                               const ConjunctionCondition& c,
                                               ConjunctionWorkspace& ws) {
+  if (model.two_d()) return EvaluateConjunctionOutputs2D(model, c, ws);
+  return EvaluateSliceOutputs(model, c, ws);
+}
+
+ConjunctionOutputs EvaluateSliceOutputs(const ConjunctionModel& model, const ConjunctionCondition& c,
+                                        ConjunctionWorkspace& ws) {
   const auto& g = model.grid();
   const int n = g.nodes();
   const double dx = g.dx_m;
@@ -206,6 +245,39 @@ ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
   for (int i = 1; i + 1 < n; ++i) content += rs.rho_kg_m3[i] * (jfo ? theta[i] : 1.0) * h[i];
   out.oil_content_kg_per_m = content * dx;
   return out;
+}
+
+void OilContentPerNode(const ConjunctionModel& model, const ConjunctionWorkspace& ws,
+                       std::vector<double>& rho_h) {
+  const bool jfo = model.problem().reynolds.cavitation == reynolds::Cavitation::kJfo;
+  const auto& rho = model.two_d() ? ws.reynolds2d.rho_kg_m3 : ws.reynolds.rho_kg_m3;
+  const int n = model.film_nodes();
+  rho_h.resize(n);
+  for (int i = 0; i < n; ++i) rho_h[i] = rho[i] * ws.h_node_m[i] * (jfo ? ws.jfo.theta[i] : 1.0);
+}
+
+void RestingOilContent(const ConjunctionModel& model, double h_min_m, double rho, std::vector<double>& rho_h) {
+  const int nx = model.grid().nodes();
+  const int columns = model.two_d() ? model.grid2d().nphi() : 1;
+  rho_h.resize(static_cast<std::size_t>(nx) * columns);
+  for (int j = 0; j < columns; ++j) {
+    const double offset = model.two_d() ? model.column_offset_m()[j] : 0.0;
+    for (int i = 0; i < nx; ++i) rho_h[j * nx + i] = rho * (h_min_m + offset + model.profile_node_m()[i]);
+  }
+}
+
+double TotalOilContent_kg(const ConjunctionModel& model, const std::vector<double>& rho_h) {
+  const int nx = model.grid().nodes();
+  auto column = [&](int j) {
+    double sum = 0.0;
+    for (int i = 1; i + 1 < nx; ++i) sum += rho_h[j * nx + i];
+    return sum * model.grid().dx_m;
+  };
+  if (!model.two_d()) return column(0) * model.circumference_m();
+  // Mean over the ring's columns per unit length, as every 2D output.
+  double sum = 0.0;
+  for (int j : model.ring_columns()) sum += column(j);
+  return sum / model.ring_columns().size() * model.circumference_m();
 }
 
 }  // namespace ringsim::cycle

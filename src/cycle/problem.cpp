@@ -5,8 +5,11 @@
 #include "ringsim/common/validation.hpp"
 #include "ringsim/cycle/problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+#include <set>
 #include <utility>
 
 namespace ringsim::cycle {
@@ -39,6 +42,7 @@ bool RingIsValid(const RingSpec& r, std::string* why) {
   if (!(std::isfinite(r.poisson_ratio) && r.poisson_ratio >= 0.0 && r.poisson_ratio < 0.5))
     return validation::Reject(why, "poisson_ratio = " + validation::FormatNumber(r.poisson_ratio) + " must be in [0, 0.5)");
   if (!Positive("density_kg_m3", r.density_kg_m3, why)) return false;
+  if (!NonNegative("gap_width_m", r.gap_width_m, why)) return false;
   return NonNegative("tangential_tension_N", r.tangential_tension_N, why);
 }
 
@@ -66,6 +70,60 @@ bool CylinderPressureIsValid(const CylinderPressureSpec& c, std::string* why) {
 }
 
 }  // namespace
+
+double BoreSpec::Deviation_m(double phi) const {
+  double d = 0.0;
+  for (std::size_t k = 0; k < orders.size(); ++k)
+    d += cos_m[k] * std::cos(orders[k] * phi) + sin_m[k] * std::sin(orders[k] * phi);
+  if (!table_phi_rad.empty()) {
+    // Periodic linear interpolation of the measured table.
+    constexpr double kTwoPi = 2.0 * std::numbers::pi;
+    double x = std::fmod(phi, kTwoPi);
+    if (x < 0.0) x += kTwoPi;
+    const auto& t = table_phi_rad;
+    const std::size_t n = t.size();
+    const std::size_t hi = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), x) - t.begin());
+    const std::size_t a = hi == 0 ? n - 1 : hi - 1, b = hi == n ? 0 : hi;
+    double ta = t[a], tb = t[b];
+    if (hi == 0) ta -= kTwoPi;
+    if (hi == n) tb += kTwoPi;
+    const double w = tb > ta ? (x - ta) / (tb - ta) : 0.0;
+    d += (1.0 - w) * table_deviation_m[a] + w * table_deviation_m[b];
+  }
+  return d;
+}
+
+bool BoreSpec::IsValid(std::string* why) const {
+  if (cos_m.size() != orders.size() || sin_m.size() != orders.size())
+    return validation::Reject(why, "distortion_cos_um and distortion_sin_um need one value per entry of distortion_orders (" +
+                                       std::to_string(orders.size()) + ")");
+  std::set<int> seen;
+  for (std::size_t k = 0; k < orders.size(); ++k) {
+    if (orders[k] < 2 || orders[k] > 8)
+      return validation::Reject(why, "distortion order " + std::to_string(orders[k]) +
+                                         " must be in 2..8 (order 0 is a bore size change, order 1 an offset of the bore axis)");
+    if (!seen.insert(orders[k]).second)
+      return validation::Reject(why, "distortion order " + std::to_string(orders[k]) + " is given twice");
+    if (!std::isfinite(cos_m[k]) || !std::isfinite(sin_m[k]))
+      return validation::Reject(why, "distortion amplitudes must be finite");
+  }
+  if (table_phi_rad.size() != table_deviation_m.size())
+    return validation::Reject(why, "table: phi and deviation columns differ in length");
+  for (std::size_t k = 0; k < table_phi_rad.size(); ++k) {
+    if (!(table_phi_rad[k] >= 0.0 && table_phi_rad[k] < 2.0 * std::numbers::pi))
+      return validation::Reject(why, "table: phi = " + validation::FormatNumber(table_phi_rad[k]) + " rad must be in [0, 2 pi)");
+    if (k > 0 && !(table_phi_rad[k] > table_phi_rad[k - 1]))
+      return validation::Reject(why, "table: phi must increase strictly");
+    if (!std::isfinite(table_deviation_m[k])) return validation::Reject(why, "table: deviation must be finite");
+  }
+  return true;
+}
+
+bool FilmModelSpec::IsValid(std::string* why) const {
+  if (dimension == FilmDimension::k2D && phi_nodes < 8)
+    return validation::Reject(why, "phi_nodes = " + std::to_string(phi_nodes) + " must be >= 8");
+  return true;
+}
 
 bool CycleOptions::IsValid(std::string* why) const {
   if (!(std::isfinite(crank_step_deg) && crank_step_deg > 0.0 && crank_step_deg <= kCycleDeg))
@@ -109,6 +167,13 @@ bool Problem::IsValid(std::string* why) const {
   if (contact.ring_poisson != ring.poisson_ratio)
     return validation::Reject(why, "contact: ring_poisson = " + validation::FormatNumber(contact.ring_poisson) +
                          " must equal ring.poisson_ratio = " + validation::FormatNumber(ring.poisson_ratio));
+  if (!Section("bore", why, [&](std::string* w) { return bore.IsValid(w); })) return false;
+  if (!(ring.gap_width_m < 0.5 * std::numbers::pi * engine.bore_m))
+    return validation::Reject(why, "ring: gap_width_m = " + validation::FormatNumber(ring.gap_width_m) +
+                                       " must be less than half the bore circumference");
+  if (!Section("solver", why, [&](std::string* w) { return film.IsValid(w); })) return false;
+  if (film.dimension == FilmDimension::k2D && reynolds.inlet == reynolds::Inlet::kStarved)
+    return validation::Reject(why, "solver: the starved inlet is 1D only for now (conjunction = \"1d\")");
   if (!Section("solver", why, [&](std::string* w) { return reynolds.IsValid(w); })) return false;
   return Section("solver", why, [&](std::string* w) { return cycle.IsValid(w); });
 }

@@ -20,6 +20,7 @@ void FaceAsperity(const void* model, double h_m, double* load, double* slope) {
 bool SolveCombined(const ConjunctionModel& model, const ConjunctionCondition& c,
                    double applied_N_per_m, double h_guess_m, ConjunctionWorkspace& ws,
                    BalanceSummary& s) {
+  if (model.two_d()) return false;  // the bordered Newton is 1D (film_balance.hpp)
   const CycleOptions& opt = model.problem().cycle;
   const auto& g = model.grid();
   const int n = g.nodes();
@@ -82,7 +83,7 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
   double h = std::clamp(h_guess_m, lo, hi);
   for (int it = 1; it <= opt.max_balance_iterations; ++it) {
     s.loads = SolveConjunctionLoads(model, c, h, /*want_slope=*/true, ws);
-    ++s.reynolds_solves;
+    s.reynolds_solves += s.loads.solves;
     s.iterations = it;
     s.h_min_m = h;
     if (!s.loads.reynolds.converged) {

@@ -75,26 +75,28 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
   // SPEC §2: w_e = p_e b = 2 F_t / D per unit circumferential length.
   const double w_elastic =
       engine::ElasticPressure_Pa(problem.ring.tangential_tension_N, geo.bore_m, b) * b;
-  const int n = model.grid().nodes();
 
   ConjunctionWorkspace ws;
   // The cycle starts from a film of `initial_film_m` at rest before 0°, so
   // that even the first step has a squeeze history (a smooth ring at a dead
   // centre has no quasi-static balance).
-  StepState prev{opt.initial_film_m, 0.0, std::vector<double>(n, 0.0)};
+  StepState prev{opt.initial_film_m, 0.0, {}};
   {
     const double T0 = LinerTemperature_K(problem, 0.0);
     const double rho0 = model.oil().Density_kg_m3(T0, problem.reynolds.cavitation_pressure_Pa);
-    for (int i = 0; i < n; ++i)
-      prev.rho_h_kg_m2[i] = rho0 * (opt.initial_film_m + model.profile_node_m()[i]);
+    RestingOilContent(model, opt.initial_film_m, rho0, prev.rho_h_kg_m2);
   }
-  const bool jfo = problem.reynolds.cavitation == reynolds::Cavitation::kJfo;
-  double content_start = 0.0;     // oil content before the first step of the current cycle
+  double content_start = TotalOilContent_kg(model, prev.rho_h_kg_m2);  // before the current cycle
   double reported_start = 0.0;    // ... of the reported cycle
-  for (int i = 1; i + 1 < n; ++i) content_start += prev.rho_h_kg_m2[i];
-  content_start *= model.grid().dx_m * circ;
   CycleResult result;
   std::vector<CrankStepResult> rows(steps);
+  CircumferentialResult around;
+  if (model.two_d()) {
+    around.phi_rad = model.grid2d().phi_rad;
+    around.gap_column = model.grid2d().gap_column;
+    around.h_min_m.resize(steps);
+    around.film_load_N_per_m.resize(steps);
+  }
   const int max_cycles = opt.squeeze ? opt.max_cycles : 1;
   double h_start_previous = NAN;
   long solves = 0, step_count = 0;
@@ -174,18 +176,22 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       row.oil_content_kg = out.oil_content_kg_per_m * circ;
       row.balance_residual = bal.relative_residual;
       row.reynolds_solves = bal.reynolds_solves;
+      if (model.two_d()) {
+        around.h_min_m[k] = ws.column_min_film_m;
+        around.film_load_N_per_m[k] = ws.column_load_N_per_m;
+      }
 
       prev.h_before_m = prev.h_min_m;
       prev.h_min_m = bal.h_min_m;
       // Squeeze history: the oil content ρh, or ρθh with the film fraction
       // transported by JFO (SPEC §5), which makes reformation mass-conserving.
-      for (int i = 0; i < n; ++i)
-        prev.rho_h_kg_m2[i] = ws.reynolds.rho_kg_m3[i] * ws.h_node_m[i] * (jfo ? ws.jfo.theta[i] : 1.0);
+      OilContentPerNode(model, ws, prev.rho_h_kg_m2);
       if (run.progress && (k % std::max(1, steps / 20) == 0))
         run.progress(cycle, static_cast<double>(k) / steps);
     }
     if (!periodic && cycle <= max_cycles) {
       result.steps = rows;
+      result.circumferential = around;
       reported_start = content_start;
     }
   }

@@ -117,7 +117,8 @@ std::string ProblemDocument::TextFor(const std::string& target_dir) const {
   const std::pair<std::string_view, const std::string*> keys[] = {
       {"cylinder_pressure.file", &files.cylinder_pressure_trace},
       {"below_ring.file", &files.below_ring_trace},
-      {"ring.profile.file", &files.profile_table}};
+      {"ring.profile.file", &files.profile_table},
+      {"bore.file", &files.bore_table}};
   const fs::path target = fs::absolute(target_dir.empty() ? "." : target_dir).lexically_normal();
   const toml::table root = ParseOrThrow(text_, file_label_);
   ProblemDocument out = *this;

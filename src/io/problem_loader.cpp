@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "ringsim/common/input_error.hpp"
@@ -194,7 +195,7 @@ void ReadBelowRing(const Section& b, const std::string& base_dir, engine::BelowR
 
 void ReadRing(const Section& r, cycle::RingSpec* ring) {
   r.CheckKeys({"face_width_mm", "radial_width_mm", "youngs_modulus_GPa", "poisson_ratio",
-               "density_kg_m3", "tangential_tension_N"},
+               "density_kg_m3", "tangential_tension_N", "gap_width_mm"},
               {"profile"});
   r.RequireSi("face_width_mm", detail::kMilli, detail::kPositive, &ring->face_width_m);
   r.ReadSi("radial_width_mm", detail::kMilli, detail::kPositive, &ring->radial_width_m);
@@ -202,6 +203,63 @@ void ReadRing(const Section& r, cycle::RingSpec* ring) {
   r.ReadSi("poisson_ratio", detail::kSame, detail::kPoisson, &ring->poisson_ratio);
   r.ReadSi("density_kg_m3", detail::kSame, detail::kPositive, &ring->density_kg_m3);
   r.RequireSi("tangential_tension_N", detail::kSame, detail::kNonNegative, &ring->tangential_tension_N);
+  r.ReadSi("gap_width_mm", detail::kMilli, detail::kNonNegative, &ring->gap_width_m);
+}
+
+// [bore] (SPEC §6): distortion orders n with a_n, b_n, and/or a measured
+// table of the radius deviation against φ.
+void ReadBore(const Section& s, const std::string& base_dir, double bore_m, cycle::BoreSpec* bore,
+              std::string* table_file) {
+  if (!s.present()) return;
+  s.CheckKeys({"distortion_orders", "distortion_cos_um", "distortion_sin_um", "file"});
+  if (s.Has("distortion_orders")) {
+    std::vector<double> orders;
+    s.RequireSiArray("distortion_orders", detail::kSame, 1, &orders);
+    for (std::size_t k = 0; k < orders.size(); ++k) {
+      const double n = orders[k];
+      if (n != std::round(n) || n < 2 || n > 8)
+        s.Fail("distortion_orders", "entry " + std::to_string(k) + " = " + Pretty(n) +
+                                        " must be a whole number in 2..8 (order 0 is a bore size change, "
+                                        "order 1 an offset of the bore axis)");
+      for (std::size_t j = 0; j < k; ++j)
+        if (orders[j] == n) s.Fail("distortion_orders", "order " + Pretty(n) + " is given twice");
+      bore->orders.push_back(static_cast<int>(n));
+    }
+    s.RequireSiArray("distortion_cos_um", detail::kMicro, 1, &bore->cos_m);
+    if (s.Has("distortion_sin_um")) s.RequireSiArray("distortion_sin_um", detail::kMicro, 1, &bore->sin_m);
+    else bore->sin_m.assign(bore->orders.size(), 0.0);
+    for (const char* key : {"distortion_cos_um", "distortion_sin_um"}) {
+      const auto& v = std::string_view(key) == "distortion_cos_um" ? bore->cos_m : bore->sin_m;
+      if (v.size() != bore->orders.size())
+        s.Fail(key, "has " + std::to_string(v.size()) + " values but distortion_orders has " +
+                        std::to_string(bore->orders.size()) + " (one amplitude per order)");
+    }
+  } else {
+    for (const char* key : {"distortion_cos_um", "distortion_sin_um"})
+      if (s.Has(key)) s.Fail(key, "needs distortion_orders (the order n of each amplitude)");
+  }
+  if (s.Has("file")) {
+    const DataPath path = Resolve(base_dir, s.RequireString("file"));
+    const CsvTable csv = CsvTable::Read(path.label);
+    CsvTable::SiColumn phi = csv.RequireSi({{"phi_deg", std::numbers::pi / 180.0}, {"phi_rad", 1.0}});
+    CsvTable::SiColumn dev = csv.RequireSi({{"deviation_um", 1e-6}, {"deviation_mm", 1e-3}, {"deviation_m", 1.0}});
+    for (std::size_t i = 0; i < csv.rows(); ++i) {
+      if (!(phi.values[i] >= 0.0 && phi.values[i] < 2.0 * std::numbers::pi * (1.0 - 1e-12)))
+        throw InputError(csv.file(), csv.line_of_row(i), phi.name,
+                         FormatNumber(csv.Column(phi.name)[i]) + " must be in [0, 360) deg (φ from the gap centre)");
+      if (i > 0 && !(phi.values[i] > phi.values[i - 1]))
+        throw InputError(csv.file(), csv.line_of_row(i), phi.name,
+                         FormatNumber(csv.Column(phi.name)[i]) + " does not exceed the previous row's " +
+                             FormatNumber(csv.Column(phi.name)[i - 1]) + "; angles must be strictly increasing");
+      if (std::abs(dev.values[i]) > 0.01 * bore_m)
+        throw InputError(csv.file(), csv.line_of_row(i), dev.name,
+                         FormatNumber(csv.Column(dev.name)[i]) + " exceeds 1 % of the bore: not a distortion");
+    }
+    if (csv.rows() < 2) s.Fail("file", path.label + ": the table needs at least 2 rows");
+    bore->table_phi_rad = std::move(phi.values);
+    bore->table_deviation_m = std::move(dev.values);
+    *table_file = path.absolute;
+  }
 }
 
 void ReadProfile(const Section& s, double face_width_m, const std::string& base_dir,
@@ -333,8 +391,10 @@ void ReadOil(const Section& o, const cycle::LinerSpec& liner, lubricant::OilSpec
   o.ReadSi("second_newtonian_ratio", detail::kSame, detail::kUnitInterval, &oil->second_newtonian_ratio);
 }
 
-void ReadSolver(const Section& s, reynolds::ReynoldsOptions* r, cycle::CycleOptions* c) {
-  s.CheckKeys({"method", "cavitation", "inlet", "supply_film_um", "nodes", "cavitation_pressure_kPa", "tolerance", "max_iterations",
+void ReadSolver(const Section& s, reynolds::ReynoldsOptions* r, cycle::CycleOptions* c,
+                cycle::FilmModelSpec* film) {
+  s.CheckKeys({"method", "cavitation", "inlet", "supply_film_um", "nodes", "conjunction", "phi_nodes",
+               "linear_solver_2d", "cavitation_pressure_kPa", "tolerance", "max_iterations",
                "sor_relaxation", "sor_tolerance", "sor_max_sweeps", "crank_step_deg", "mode",
                "initial_film_um", "max_cycles", "periodic_tolerance_nm", "load_tolerance",
                "max_balance_iterations"});
@@ -348,6 +408,17 @@ void ReadSolver(const Section& s, reynolds::ReynoldsOptions* r, cycle::CycleOpti
   if (r->inlet == reynolds::Inlet::kStarved && r->cavitation != reynolds::Cavitation::kJfo)
     s.Fail("inlet", "inlet = \"starved\" needs cavitation = \"jfo\" (a starved inlet is a mass balance)");
   s.ReadInt("nodes", 5, &r->nodes);
+  s.ReadEnum("conjunction", &film->dimension);
+  const bool two_d = film->dimension == cycle::FilmDimension::k2D;
+  s.OnlyWhen("phi_nodes", two_d, "conjunction = \"2d\"", "conjunction = \"1d\"");
+  s.OnlyWhen("linear_solver_2d", two_d, "conjunction = \"2d\"", "conjunction = \"1d\"");
+  s.ReadInt("phi_nodes", 8, &film->phi_nodes);
+  s.ReadEnum("linear_solver_2d", &film->linear_solver);
+  if (two_d && r->inlet == reynolds::Inlet::kStarved)
+    s.Fail("inlet", "inlet = \"starved\" is 1D only for now (conjunction = \"1d\")");
+  if (two_d && r->cavitation == reynolds::Cavitation::kJfo)
+    s.Fail("cavitation", "cavitation = \"jfo\" with conjunction = \"2d\" is not available yet; use "
+                         "\"swift_stieber\" in 2D or conjunction = \"1d\"");
   s.ReadSi("cavitation_pressure_kPa", detail::kKilo, detail::kNonNegative, &r->cavitation_pressure_Pa);
   s.ReadSi("tolerance", detail::kSame, kOpenUnit, &r->tolerance);
   s.ReadInt("max_iterations", 1, &r->max_iterations);
@@ -397,7 +468,7 @@ cycle::Problem ParseProblem(std::string_view toml_text, const std::string& file_
   // [sweep] a parameter sweep, [section] the ring cross-section FE; their own loaders read them
   // (io/calibration_section.cpp, io/section_loader.cpp, …).
   top.CheckKeys({"format", "name"}, {"engine", "cylinder_pressure", "below_ring", "ring", "liner",
-                                     "contact", "oil", "solver", "calibration", "optimisation", "section", "sweep"});
+                                     "contact", "oil", "bore", "solver", "calibration", "optimisation", "section", "sweep"});
 
   cycle::Problem p;
   p.source_file = file_label;
@@ -416,7 +487,8 @@ cycle::Problem ParseProblem(std::string_view toml_text, const std::string& file_
   p.contact.ring_poisson = p.ring.poisson_ratio;
   ReadContact(top.Sub("contact"), &p.contact);
   ReadOil(top.Sub("oil"), p.liner, &p.oil);
-  ReadSolver(top.Sub("solver"), &p.reynolds, &p.cycle);
+  ReadBore(top.Sub("bore"), base_dir, p.engine.bore_m, &p.bore, &p.data_files.bore_table);
+  ReadSolver(top.Sub("solver"), &p.reynolds, &p.cycle, &p.film);
 
   // Safety net: the modules' own rules (a rule the loader lacks shows here).
   std::string why;

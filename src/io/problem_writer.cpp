@@ -149,6 +149,7 @@ std::string ToToml(const cycle::Problem& p, const std::string& relative_to) {
   w.Si("poisson_ratio", p.ring.poisson_ratio, kSame);
   w.Si("density_kg_m3", p.ring.density_kg_m3, kSame);
   w.Si("tangential_tension_N", p.ring.tangential_tension_N, kSame);
+  w.Si("gap_width_mm", p.ring.gap_width_m, kMilli);
 
   w.Section("ring.profile");
   const auto& pr = p.ring.profile;
@@ -212,6 +213,16 @@ std::string ToToml(const cycle::Problem& p, const std::string& relative_to) {
   w.Si("cross_k", o.cross_k, kSame);
   w.Si("second_newtonian_ratio", o.second_newtonian_ratio, kSame);
 
+  if (!p.bore.round()) {
+    w.Section("bore");
+    if (!p.bore.orders.empty()) {
+      w.SiArray("distortion_orders", std::vector<double>(p.bore.orders.begin(), p.bore.orders.end()), kSame);
+      w.SiArray("distortion_cos_um", p.bore.cos_m, kMicro);
+      w.SiArray("distortion_sin_um", p.bore.sin_m, kMicro);
+    }
+    if (!p.bore.table_phi_rad.empty()) w.File("file", p.data_files.bore_table, "bore distortion table");
+  }
+
   w.Section("solver");
   const auto& r = p.reynolds;
   w.Enum("method", r.method);
@@ -219,6 +230,11 @@ std::string ToToml(const cycle::Problem& p, const std::string& relative_to) {
   w.Enum("inlet", r.inlet);
   w.Si("supply_film_um", r.supply_film_m, kMicro);
   w.Int("nodes", r.nodes);
+  w.Enum("conjunction", p.film.dimension);
+  if (p.film.dimension == cycle::FilmDimension::k2D) {
+    w.Int("phi_nodes", p.film.phi_nodes);
+    w.Enum("linear_solver_2d", p.film.linear_solver);
+  }
   w.Si("cavitation_pressure_kPa", r.cavitation_pressure_Pa, kKilo);
   w.Si("tolerance", r.tolerance, kSame);
   w.Int("max_iterations", r.max_iterations);

@@ -364,4 +364,24 @@ double TotalLoad(const Grid2D& g, const Reynolds2DWorkspace& ws, double p_ref) {
   return total * g.dy_m;
 }
 
+void ExtractColumn(const Grid2D& g, const Reynolds2DWorkspace& ws, int j, Reynolds1DWorkspace& col) {
+  const int nx = g.nx();
+  if (!ws.impl || ws.impl->nx != nx || ws.impl->nphi != g.nphi() || j < 0 || j >= g.nphi())
+    throw SolverError("ExtractColumn: no 2D solution on this grid, or column out of range");
+  const Impl& s = *ws.impl;
+  auto take = [&](const std::vector<double>& from, std::vector<double>& to) {
+    to.resize(nx);
+    std::copy_n(from.begin() + g.Index(0, j), nx, to.begin());
+  };
+  take(ws.p_Pa, col.p_Pa);
+  take(ws.rho_kg_m3, col.rho_kg_m3);
+  take(ws.eta_Pa_s, col.eta_Pa_s);
+  col.cavitated.resize(nx);
+  std::copy_n(ws.cavitated.begin() + g.Index(0, j), nx, col.cavitated.begin());
+  col.k_face.resize(nx - 1);
+  col.couette_face.resize(nx - 1);
+  std::copy_n(s.k_x.begin() + j * (nx - 1), nx - 1, col.k_face.begin());
+  std::copy_n(s.couette_x.begin() + j * (nx - 1), nx - 1, col.couette_face.begin());
+}
+
 }  // namespace ringsim::reynolds

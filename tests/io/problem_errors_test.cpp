@@ -37,7 +37,7 @@ TEST(ProblemErrors, UnknownKey) {
 TEST(ProblemErrors, UnknownSection) {
   ExpectRejected(kMinimal + "[engin]\nbore_mm = 1\n", 15,
                  {"bad.toml:15: engin: unknown section [engin]; allowed sections are engine, "
-                  "cylinder_pressure, below_ring, ring, liner, contact, oil, solver"});
+                  "cylinder_pressure, below_ring, ring, liner, contact, oil, bore, solver"});
   ExpectRejected(kMinimal + "[ring.coating]\nthickness_um = 1\n", 15,
                  {"bad.toml:15: ring.coating: unknown section [ring.coating]; allowed sub-sections of [ring] are profile"});
   ExpectRejected(kMinimal + "[engine.valves]\n", 15,

@@ -1,7 +1,11 @@
 #pragma once
 // The ring–liner conjunction at one instant (SPEC §5): film assembly for a
-// rigid ring h = h_m + s(x), Reynolds with cavitation, Greenwood–Tripp
-// asperity load, viscous + boundary friction, oil flow.
+// rigid ring h = h_m + s(x) (1D) or h = h_m + s(x) + Δ(φ) (2D, SPEC §3),
+// Reynolds with cavitation, Greenwood–Tripp asperity load, viscous +
+// boundary friction, oil flow. In 2D every load and output is the mean per
+// unit circumferential length over the ring's columns (the gap sector
+// carries no ring), so the radial balance and the cycle are the same code.
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -12,6 +16,7 @@
 #include "ringsim/lubricant/lubricant.hpp"
 #include "ringsim/reynolds/jfo1d.hpp"
 #include "ringsim/reynolds/reynolds1d.hpp"
+#include "ringsim/reynolds/reynolds2d.hpp"
 
 namespace ringsim::cycle {
 
@@ -33,9 +38,26 @@ class ConjunctionModel {
   double circumference_m() const { return circumference_; }  ///< π D [m]
   double face_width_m() const { return problem_.ring.face_width_m; }
 
+  bool two_d() const { return problem_.film.dimension == FilmDimension::k2D; }
+  /// 2D: the (x, φ) grid (its x-grid equals grid()) with the ring gap.
+  const reynolds::Grid2D& grid2d() const { return grid2d_; }
+  /// 2D: film offset of each column, Δ(φ_j) − min over the ring's columns
+  /// [m] (≥ 0, so h_m stays the minimum film, as in 1D).
+  const std::vector<double>& column_offset_m() const { return column_offset_; }
+  /// 2D: the columns outside the gap sector.
+  const std::vector<int>& ring_columns() const { return ring_columns_; }
+  const reynolds::Reynolds2DOptions& reynolds2d_options() const { return options2d_; }
+  /// Film nodes of one solve: nodes (1D) or nx·n_phi (2D).
+  int film_nodes() const { return two_d() ? grid2d_.size() : grid_.nodes(); }
+
  private:
+  void Setup2D();
   Problem problem_;
   reynolds::Grid1D grid_;
+  reynolds::Grid2D grid2d_;
+  std::vector<double> column_offset_;
+  std::vector<int> ring_columns_;
+  reynolds::Reynolds2DOptions options2d_;
   lubricant::Lubricant oil_;
   contact::AsperityModel asperity_;
   std::vector<double> s_node_, s_face_;
@@ -65,6 +87,7 @@ struct ConjunctionLoads {
   double film_gauge_N_per_m = 0.0; ///< ∫ (p − p_cav) dx [N/m]
   double asperity_N_per_m = 0.0;   ///< ∫ W_a/A dx [N/m]
   double slope_N_per_m2 = 0.0;     ///< d(film + asperity)/dh_m [N/m per m] (if requested)
+  int solves = 1;                  ///< Reynolds solves spent (2D: 2 with the slope)
   reynolds::Reynolds1DSummary reynolds;
 };
 
@@ -101,6 +124,12 @@ struct ConjunctionWorkspace {
   double last_h_min_m = 0.0;          ///< h_m of the last solve (0: none)
   reynolds::Reynolds1DWorkspace reynolds;
   reynolds::Jfo1DWorkspace jfo;       ///< θ and solver state when cavitation = jfo
+  // 2D: h_node_m / h_face_m hold the (x, φ) film (Grid2D::Index order,
+  // x-faces j·(nx−1)+i); the solver state and a column scratch.
+  reynolds::Reynolds2DWorkspace reynolds2d;
+  std::vector<double> column_load_N_per_m;  ///< 2D: ∫ p dx per column, absolute [N/m]
+  std::vector<double> column_min_film_m;    ///< 2D: minimum film of each column [m]
+  std::unique_ptr<ConjunctionWorkspace> column;  ///< 2D: one column as a 1D conjunction
 };
 
 /// Solves Reynolds at film h_m and integrates the loads.
@@ -108,8 +137,24 @@ ConjunctionLoads SolveConjunctionLoads(const ConjunctionModel& model, const Conj
                                        double h_min_m, bool want_slope, ConjunctionWorkspace& ws);
 
 /// Friction, flow and cavitation positions of the last SolveConjunctionLoads.
+/// 2D: the means over the ring's columns (friction, flow, film left, …),
+/// the maximum pressure anywhere, and the cavitation positions of the
+/// column with the minimum film.
 ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
                                               const ConjunctionCondition& c,
                                               ConjunctionWorkspace& ws);
+
+/// Oil content per film node of the last solve, ρh (Swift–Stieber) or ρθh
+/// (JFO) [kg/m²]: the squeeze history of the next crank step.
+void OilContentPerNode(const ConjunctionModel& model, const ConjunctionWorkspace& ws,
+                       std::vector<double>& rho_h_kg_m2);
+
+/// The same for a film at rest of uniform clearance h_m and density ρ.
+void RestingOilContent(const ConjunctionModel& model, double h_min_m, double rho_kg_m3,
+                       std::vector<double>& rho_h_kg_m2);
+
+/// Oil in the conjunction around the whole ring, Σ over interior nodes of
+/// (content × cell area) [kg].
+double TotalOilContent_kg(const ConjunctionModel& model, const std::vector<double>& rho_h_kg_m2);
 
 }  // namespace ringsim::cycle

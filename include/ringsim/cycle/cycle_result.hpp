@@ -76,8 +76,18 @@ struct CycleSummary {
   double wall_time_s = 0.0;
 };
 
+/// 2D film around the circumference (empty in 1D), for maps over (θ, φ).
+struct CircumferentialResult {
+  std::vector<double> phi_rad;  ///< column angles from the gap centre [rad]
+  std::vector<char> gap_column;  ///< 1: in the gap sector (no ring)
+  /// Per crank step (as CycleResult::steps), per column: minimum film [m]
+  /// and film load ∫ p dx (absolute pressure) [N/m].
+  std::vector<std::vector<double>> h_min_m, film_load_N_per_m;
+};
+
 struct CycleResult {
   std::vector<CrankStepResult> steps;  ///< the periodic cycle, 0 ≤ θ < 720°
+  CircumferentialResult circumferential;
   std::array<StrokeSummary, 4> strokes;
   CycleSummary summary;
 };

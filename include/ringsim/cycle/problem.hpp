@@ -3,6 +3,7 @@
 // by io::LoadProblem from a TOML file (units converted once, there) or
 // assembled in code; never mutated by a solver (DESIGN.md).
 #include <string>
+#include <vector>
 
 #include "ringsim/common/crank_trace.hpp"
 #include "ringsim/contact/contact.hpp"
@@ -10,6 +11,7 @@
 #include "ringsim/film/profile.hpp"
 #include "ringsim/lubricant/lubricant.hpp"
 #include "ringsim/reynolds/options.hpp"
+#include "ringsim/reynolds/reynolds2d.hpp"
 
 namespace ringsim::cycle {
 
@@ -29,7 +31,39 @@ struct RingSpec {
   double poisson_ratio = 0.27;         ///< ν [-] (seed Table 1)
   double density_kg_m3 = 7850.0;       ///< ρ [kg/m³] (seed Table 1, SPEC §10 erratum)
   double tangential_tension_N = 12.0;  ///< F_t [N] (Goetze/ISO 6621)
+  /// Closed gap arc at the bore [m] (SPEC §6: 0.1–0.2 mm); in the 2D film
+  /// the gap sector is open to the gas (seed Eq. 35).
+  double gap_width_m = 0.2e-3;
   film::ProfileSpec profile;
+};
+
+/// Bore shape (SPEC §6): R_b(φ) = R_0 + Σ_n (a_n cos nφ + b_n sin nφ),
+/// n = 2..8, or a measured table of the radius deviation vs φ (φ from the
+/// ring gap centre, SPEC §1). A positive deviation widens the film.
+struct BoreSpec {
+  std::vector<int> orders;          ///< n of each distortion term, 2..8, distinct
+  std::vector<double> cos_m;        ///< a_n [m], one per order
+  std::vector<double> sin_m;        ///< b_n [m], one per order
+  std::vector<double> table_phi_rad;  ///< measured table: φ [rad], ascending in [0, 2π)
+  std::vector<double> table_deviation_m;  ///< R_b − R_0 at table_phi_rad [m]
+  bool round() const { return orders.empty() && table_phi_rad.empty(); }
+  /// R_b(φ) − R_0 [m].
+  double Deviation_m(double phi_rad) const;
+  bool IsValid(std::string* why) const;
+};
+
+/// The conjunction's dimension (SPEC §5): one slice for the whole ring
+/// (no side leakage, the seed's model) or the film over (x, φ).
+enum class FilmDimension { k1D, k2D };
+
+struct FilmModelSpec {
+  FilmDimension dimension = FilmDimension::k1D;
+  int phi_nodes = 180;  ///< 2D: columns around the circumference [-], ≥ 8
+  /// 2D: linear solve inside each active-set step. The line-preconditioned
+  /// BiCGSTAB is several times faster than the direct factorisation on the
+  /// anisotropic ring film and falls back to it when it stalls.
+  reynolds::LinearSolver2D linear_solver = reynolds::LinearSolver2D::kLineBicgstab;
+  bool IsValid(std::string* why) const;
 };
 
 struct LinerSpec {
@@ -60,6 +94,7 @@ struct Problem {
     std::string cylinder_pressure_trace;  ///< [cylinder_pressure] file
     std::string below_ring_trace;         ///< [below_ring] file
     std::string profile_table;            ///< [ring.profile] file
+    std::string bore_table;               ///< [bore] file
   };
   DataFiles data_files;
   engine::EngineGeometry engine;
@@ -69,6 +104,8 @@ struct Problem {
   LinerSpec liner;
   lubricant::OilSpec oil;
   contact::ContactSpec contact;
+  BoreSpec bore;
+  FilmModelSpec film;
   reynolds::ReynoldsOptions reynolds;
   CycleOptions cycle;
   /// Validates the whole problem; the first broken rule goes to *why as

@@ -98,6 +98,17 @@ struct EnumNames<reynolds::Cavitation> {
       {{E::kSwiftStieber, "swift_stieber"}, {E::kJfo, "jfo"}}};
 };
 template <>
+struct EnumNames<cycle::FilmDimension> {
+  using E = cycle::FilmDimension;
+  static constexpr std::array<EnumEntry<E>, 2> entries{{{E::k1D, "1d"}, {E::k2D, "2d"}}};
+};
+template <>
+struct EnumNames<reynolds::LinearSolver2D> {
+  using E = reynolds::LinearSolver2D;
+  static constexpr std::array<EnumEntry<E>, 2> entries{
+      {{E::kLineBicgstab, "line_bicgstab"}, {E::kDirect, "direct"}}};
+};
+template <>
 struct EnumNames<reynolds::Inlet> {
   using E = reynolds::Inlet;
   static constexpr std::array<EnumEntry<E>, 2> entries{{{E::kFlooded, "flooded"}, {E::kStarved, "starved"}}};

@@ -22,6 +22,7 @@
 
 #include "ringsim/lubricant/lubricant.hpp"
 #include "ringsim/reynolds/grid2d.hpp"
+#include "ringsim/reynolds/reynolds1d.hpp"
 
 namespace ringsim::reynolds {
 
@@ -103,6 +104,12 @@ struct Reynolds2DWorkspace {
 Reynolds2DSummary SolveReynolds2D(const Grid2D& grid, const lubricant::Lubricant& oil,
                                   const Reynolds2DOptions& options, const Reynolds2DInput& input,
                                   Reynolds2DWorkspace& ws);
+
+/// Column j of the last solve as a 1D workspace: p, ρ, η, cavitated and the
+/// x-face conductances and Couette fluxes (so FaceMassFlux and
+/// FindCavitationBoundaries of reynolds1d.hpp apply to it). Resizes
+/// `column` to nx; no allocation once sized.
+void ExtractColumn(const Grid2D& grid, const Reynolds2DWorkspace& ws, int j, Reynolds1DWorkspace& column);
 
 /// Film load per unit circumferential length of each column,
 /// w_j = ∫ (p − p_ref) dx (trapezoid over the x-nodes) [N/m].

@@ -1,0 +1,166 @@
+// SPEC §5 in 2D: the rigid ring's film over (x, φ), the ring gap of seed
+// Eq. 35, loads and outputs as means per unit circumferential length over
+// the ring's columns (the gap sector carries no ring).
+#include "conjunction2d.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ringsim/common/input_error.hpp"
+
+namespace ringsim::cycle {
+namespace {
+
+/// h(x_i, φ_j) = h_m + Δ_j + s(x_i) at the nodes and x-faces (SPEC §3).
+void ComposeFilm(const ConjunctionModel& model, double h_min_m, ConjunctionWorkspace& ws) {
+  const auto& g = model.grid2d();
+  const int nx = g.nx(), nphi = g.nphi();
+  const auto& s_node = model.profile_node_m();
+  const auto& s_face = model.profile_face_m();
+  ws.h_node_m.resize(static_cast<std::size_t>(nx) * nphi);
+  ws.h_face_m.resize(static_cast<std::size_t>(nx - 1) * nphi);
+  for (int j = 0; j < nphi; ++j) {
+    const double base = h_min_m + model.column_offset_m()[j];
+    for (int i = 0; i < nx; ++i) ws.h_node_m[j * nx + i] = base + s_node[i];
+    for (int f = 0; f + 1 < nx; ++f) ws.h_face_m[j * (nx - 1) + f] = base + s_face[f];
+  }
+}
+
+reynolds::Reynolds2DInput MakeInput(const ConjunctionCondition& c, const ConjunctionWorkspace& ws) {
+  reynolds::Reynolds2DInput in;
+  in.h_node_m = ws.h_node_m;
+  in.h_xface_m = ws.h_face_m;
+  in.sliding_m_s = c.sliding_m_s;
+  in.entrainment_m_s = 0.5 * c.sliding_m_s;  // SPEC §1: ring at rest, u = U/2
+  in.p_combustion_Pa = c.p_combustion_Pa;
+  in.p_crankcase_Pa = c.p_crankcase_Pa;
+  in.temperature_K = c.temperature_K;
+  in.dt_s = c.dt_s;
+  in.rho_h_old_kg_m2 = c.rho_h_old_kg_m2;
+  return in;
+}
+
+/// Mean film load per unit length over the ring's columns; the load of
+/// every column goes to ws.column_load_N_per_m.
+double MeanFilmLoad(const ConjunctionModel& model, ConjunctionWorkspace& ws) {
+  const auto& g = model.grid2d();
+  const int nx = g.nx();
+  const auto& p = ws.reynolds2d.p_Pa;
+  ws.column_load_N_per_m.assign(g.nphi(), 0.0);
+  double sum = 0.0;
+  for (int j : model.ring_columns()) {
+    double w = 0.5 * (p[j * nx] + p[j * nx + nx - 1]);  // trapezoid rule, as 1D
+    for (int i = 1; i + 1 < nx; ++i) w += p[j * nx + i];
+    w *= g.x.dx_m;
+    ws.column_load_N_per_m[j] = w;
+    sum += w;
+  }
+  return sum / model.ring_columns().size();
+}
+
+reynolds::Reynolds1DSummary Solve(const ConjunctionModel& model, const ConjunctionCondition& c,
+                                  ConjunctionWorkspace& ws) {
+  const auto in = MakeInput(c, ws);
+  const reynolds::Reynolds2DSummary s =
+      reynolds::SolveReynolds2D(model.grid2d(), model.oil(), model.reynolds2d_options(), in, ws.reynolds2d);
+  reynolds::Reynolds1DSummary r;
+  r.converged = s.converged;
+  r.iterations = s.iterations;
+  r.change = model.reynolds2d_options().method == reynolds::Method2D::kSor ? s.change : s.residual;
+  r.active_nodes = s.active_nodes;
+  return r;
+}
+
+}  // namespace
+
+ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const ConjunctionCondition& c,
+                                         double h_min_m, bool want_slope, ConjunctionWorkspace& ws) {
+  const double p_cav = model.problem().reynolds.cavitation_pressure_Pa;
+  ConjunctionLoads loads;
+  double film_slope = 0.0;
+  if (want_slope) {
+    // dW/dh_m by a forward difference, the perturbed film solved first so
+    // that the workspace ends with the solution at h_m (the outputs and
+    // the next warm start read it). Relative step 1e-5: truncation and the
+    // solver's 1e-10 residual both stay far below what Newton needs.
+    const double dh = 1e-5 * h_min_m;
+    ComposeFilm(model, h_min_m + dh, ws);
+    const auto r = Solve(model, c, ws);
+    loads.solves = 2;
+    if (r.converged) {
+      const double w_plus = MeanFilmLoad(model, ws);
+      ComposeFilm(model, h_min_m, ws);
+      loads.reynolds = Solve(model, c, ws);
+      film_slope = (w_plus - MeanFilmLoad(model, ws)) / dh;
+    } else {
+      ComposeFilm(model, h_min_m, ws);
+      loads.reynolds = Solve(model, c, ws);
+    }
+  } else {
+    ComposeFilm(model, h_min_m, ws);
+    loads.reynolds = Solve(model, c, ws);
+  }
+  ws.last_h_min_m = h_min_m;
+  loads.film_N_per_m = MeanFilmLoad(model, ws);
+  loads.film_gauge_N_per_m = loads.film_N_per_m - p_cav * model.face_width_m();
+  double asperity = 0.0, asperity_slope = 0.0;
+  for (int j : model.ring_columns()) {
+    double a, da;
+    model.face_asperity_load().Evaluate(h_min_m + model.column_offset_m()[j], &a, &da);
+    asperity += a;
+    asperity_slope += da;
+  }
+  const double columns = static_cast<double>(model.ring_columns().size());
+  loads.asperity_N_per_m = asperity / columns;
+  if (want_slope) loads.slope_N_per_m2 = film_slope + asperity_slope / columns;
+  return loads;
+}
+
+ConjunctionOutputs EvaluateConjunctionOutputs2D(const ConjunctionModel& model, const ConjunctionCondition& c,
+                                                ConjunctionWorkspace& ws) {
+  const auto& g = model.grid2d();
+  const int nx = g.nx();
+  if (!ws.column) ws.column = std::make_unique<ConjunctionWorkspace>();
+  ConjunctionWorkspace& col = *ws.column;
+  const double h_min = ws.last_h_min_m;
+  ws.column_min_film_m.resize(g.nphi());
+  for (int j = 0; j < g.nphi(); ++j) ws.column_min_film_m[j] = h_min + model.column_offset_m()[j];
+  // The column of the minimum film reports the cavitation positions.
+  int j_min = model.ring_columns().front();
+  for (int j : model.ring_columns())
+    if (model.column_offset_m()[j] < model.column_offset_m()[j_min]) j_min = j;
+
+  ConjunctionOutputs out;
+  out.friction_viscous_N_per_m = out.friction_boundary_N_per_m = out.mass_flow_kg_per_m_s = 0.0;
+  out.trailing_film_fraction = out.oil_film_left_m = 0.0;
+  out.p_max_Pa = *std::max_element(ws.reynolds2d.p_Pa.begin(), ws.reynolds2d.p_Pa.end());
+  for (int j : model.ring_columns()) {
+    col.h_node_m.assign(ws.h_node_m.begin() + j * nx, ws.h_node_m.begin() + (j + 1) * nx);
+    col.h_face_m.assign(ws.h_face_m.begin() + j * (nx - 1), ws.h_face_m.begin() + (j + 1) * (nx - 1));
+    reynolds::ExtractColumn(g, ws.reynolds2d, j, col.reynolds);
+    const ConjunctionOutputs o = EvaluateSliceOutputs(model, c, col);
+    out.friction_viscous_N_per_m += o.friction_viscous_N_per_m;
+    out.friction_boundary_N_per_m += o.friction_boundary_N_per_m;
+    out.mass_flow_kg_per_m_s += o.mass_flow_kg_per_m_s;
+    out.cavitated_fraction += o.cavitated_fraction;
+    out.trailing_film_fraction += o.trailing_film_fraction;
+    out.oil_film_left_m += o.oil_film_left_m;
+    // Net x-inflow of the ring's columns; their exchange with each other
+    // cancels in the sum, the small leak into the gap sector is not counted.
+    out.oil_net_inflow_kg_per_m_s += o.oil_net_inflow_kg_per_m_s;
+    out.oil_content_kg_per_m += o.oil_content_kg_per_m;
+    if (j == j_min) {
+      out.x_rupture_m = o.x_rupture_m;
+      out.x_reformation_m = o.x_reformation_m;
+      out.viscosity_at_min_film_Pa_s = o.viscosity_at_min_film_Pa_s;
+    }
+  }
+  const double columns = static_cast<double>(model.ring_columns().size());
+  for (double* v : {&out.friction_viscous_N_per_m, &out.friction_boundary_N_per_m, &out.mass_flow_kg_per_m_s,
+                    &out.cavitated_fraction, &out.trailing_film_fraction, &out.oil_film_left_m,
+                    &out.oil_net_inflow_kg_per_m_s, &out.oil_content_kg_per_m})
+    *v /= columns;
+  return out;
+}
+
+}  // namespace ringsim::cycle

@@ -1,0 +1,23 @@
+#pragma once
+// Private to the cycle module: the 2D conjunction (SPEC §5, film over
+// (x, φ)) behind SolveConjunctionLoads / EvaluateConjunctionOutputs, and
+// the 1D slice evaluation that each of its columns reuses.
+#include "ringsim/cycle/conjunction.hpp"
+
+namespace ringsim::cycle {
+
+/// The film h(x, φ) = h_m + s(x) + Δ(φ_j) solved by the 2D Reynolds solver;
+/// loads are means per unit circumferential length over the ring's columns.
+ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const ConjunctionCondition& c,
+                                         double h_min_m, bool want_slope, ConjunctionWorkspace& ws);
+
+/// Outputs of the last 2D solve, column by column through EvaluateSliceOutputs.
+ConjunctionOutputs EvaluateConjunctionOutputs2D(const ConjunctionModel& model, const ConjunctionCondition& c,
+                                                ConjunctionWorkspace& ws);
+
+/// Outputs of one 1D slice held in ws (h_node_m, h_face_m, reynolds): the 1D
+/// conjunction's evaluation, also applied to each 2D column.
+ConjunctionOutputs EvaluateSliceOutputs(const ConjunctionModel& model, const ConjunctionCondition& c,
+                                        ConjunctionWorkspace& ws);
+
+}  // namespace ringsim::cycle
