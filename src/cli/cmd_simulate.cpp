@@ -42,8 +42,9 @@ int RunSimulate(const SimulateArgs& args) {
     if (args.json) {
       std::fputs(io::SummaryJson(problem, result).c_str(), stdout);
     } else {
-      std::printf("%s at %.0f rpm -> %s/cycle.csv, %s/summary.json\n", problem.name.c_str(),
-                  problem.engine.speed_rpm, dir.c_str(), dir.c_str());
+      std::printf("%s at %.0f rpm -> %s/cycle.csv, %s/summary.json%s\n", problem.name.c_str(),
+                  problem.engine.speed_rpm, dir.c_str(), dir.c_str(),
+                  result.circumferential.phi_rad.empty() ? "" : (", " + dir + "/film_phi.csv").c_str());
       PrintStrokeTable(result);
     }
     return result.summary.termination == cycle::CycleTermination::kNotPeriodic ? 3 : 0;

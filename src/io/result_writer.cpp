@@ -1,6 +1,7 @@
 #include "ringsim/io/result_writer.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -112,13 +113,28 @@ std::string SummaryJson(const cycle::Problem& problem, const cycle::CycleResult&
   return j.dump(2) + "\n";
 }
 
+std::string CircumferentialCsv(const cycle::CycleResult& result) {
+  const auto& c = result.circumferential;
+  if (c.phi_rad.empty()) return {};
+  std::ostringstream os;
+  os.precision(10);
+  os << "crank_deg,phi_deg,in_gap,h_min_um,film_load_N_per_mm\n";
+  for (std::size_t k = 0; k < result.steps.size() && k < c.h_min_m.size(); ++k)
+    for (std::size_t j = 0; j < c.phi_rad.size(); ++j)
+      os << result.steps[k].crank_deg << ',' << c.phi_rad[j] * 180.0 / std::numbers::pi << ',' << int(c.gap_column[j]) << ','
+         << c.h_min_m[k][j] * 1e6 << ',' << c.film_load_N_per_m[k][j] * 1e-3 << '\n';
+  return os.str();
+}
+
 void WriteCycleOutputs(const std::string& dir, const cycle::Problem& problem,
                        const cycle::CycleResult& result) {
-  // Render both before writing either, so a failure leaves neither behind.
+  // Render all before writing any, so a failure leaves none behind.
   const std::string csv = CycleCsv(result);
   const std::string json = SummaryJson(problem, result);
+  const std::string around = CircumferentialCsv(result);
   WriteFileAtomically(dir + "/cycle.csv", csv);
   WriteFileAtomically(dir + "/summary.json", json);
+  if (!around.empty()) WriteFileAtomically(dir + "/film_phi.csv", around);
 }
 
 }  // namespace ringsim::io

@@ -12,7 +12,12 @@ namespace ringsim::io {
 std::string CycleCsv(const cycle::CycleResult& result);
 /// The summary as a JSON document (snake_case keys, unit suffixes).
 std::string SummaryJson(const cycle::Problem& problem, const cycle::CycleResult& result);
-/// Writes DIR/cycle.csv and DIR/summary.json atomically.
+/// 2D film around the circumference, one row per (crank angle, column):
+/// crank_deg, phi_deg, in_gap, h_min_um, film_load_N_per_mm. Empty (no
+/// header) for a 1D result.
+std::string CircumferentialCsv(const cycle::CycleResult& result);
+/// Writes DIR/cycle.csv and DIR/summary.json atomically (and DIR/film_phi.csv
+/// for a 2D film).
 void WriteCycleOutputs(const std::string& dir, const cycle::Problem& problem,
                        const cycle::CycleResult& result);
 
