@@ -175,6 +175,7 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       row.oil_net_inflow_kg_s = out.oil_net_inflow_kg_per_m_s * circ;
       row.oil_content_kg = out.oil_content_kg_per_m * circ;
       row.balance_residual = bal.relative_residual;
+      row.complementarity_violation = bal.loads.reynolds.complementarity_violation;
       row.reynolds_solves = bal.reynolds_solves;
       if (model.two_d()) {
         around.h_min_m[k] = ws.column_min_film_m;
@@ -223,6 +224,8 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
   for (const auto& row : result.steps) {
     energy += row.power_W * dt;
     sum.max_balance_residual = std::max(sum.max_balance_residual, row.balance_residual);
+    if (row.complementarity_violation > 0.0) ++sum.stalled_meniscus_steps;
+    sum.max_complementarity_violation = std::max(sum.max_complementarity_violation, row.complementarity_violation);
   }
   double net = 0.0, exchanged = 0.0, film_left = 0.0;
   for (const auto& row : result.steps) {

@@ -97,6 +97,8 @@ std::string SummaryJson(const cycle::Problem& problem, const cycle::CycleResult&
   j["mean_reynolds_solves_per_step"] = s.mean_reynolds_solves;
   j["total_reynolds_solves"] = s.total_reynolds_solves;
   j["max_balance_residual"] = s.max_balance_residual;
+  j["stalled_meniscus_steps"] = s.stalled_meniscus_steps;
+  j["max_complementarity_violation"] = s.max_complementarity_violation;
   j["oil_balance_error"] = s.oil_balance_error;
   j["oil_net_per_cycle_mg"] = s.oil_net_per_cycle_kg * 1e6;
   j["oil_exchanged_per_cycle_mg"] = s.oil_exchanged_per_cycle_kg * 1e6;

@@ -207,6 +207,16 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   // restarts once from the Swift–Stieber solution, whose direct
   // complementarity step places the rupture at once.
   constexpr int kRestartAfter = 12;
+  constexpr int kSingleSwitchAfter = 40;
+  // Fallback acceptance of a stalled meniscus: mass balance converged to
+  // 1e-6 (SPEC §5's steady mass-balance requirement) and complementarity
+  // violated by at most 1e-3 (θ ≤ 1.001, or p ≥ p_pin − 1e-3 × scale).
+  constexpr double kStalledResidual = 1e-6, kStalledViolation = 1e-3;
+  struct {
+    double violation = kStalledViolation, residual = 0.0;
+    std::vector<double> p, theta;
+    std::vector<char> full;
+  } stalled;
   const double tol = std::max(opt.tolerance, 1e-11);
   bool refresh = true;  // node properties must be (re)evaluated
   for (int it = 0; it < limit; ++it) {
@@ -229,18 +239,42 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
     // θ on cavitated ones; complementarity violations switch nodes (all at
     // once, the primal–dual active-set rule): a full node below p_cav
     // cavitates, a cavitated node over-filled (θ > 1) becomes full.
-    double r_max = 0.0;
-    int switches = 0, active = 0;
+    // Past kSingleSwitchAfter iterations the set is cycling (seen in a
+    // starved inlet just after a dead centre): then only the node with the
+    // largest violation switches per iteration, which cannot cycle.
+    const bool one_at_a_time = it >= kSingleSwitchAfter;
+    double r_max = 0.0, worst = 0.0;
+    int switches = 0, active = 0, worst_node = -1;
     for (int i = 1; i + 1 < n; ++i) {
+      double violation = 0.0;
       if (jws.full[i]) {
         r_max = std::max(r_max, std::abs(jws.residual[i]) / (jws.jp_d[i] * scale));
-        if (ws.p_Pa[i] - jws.p_pin[i] < -tol * scale) jws.full[i] = 0, ++switches;
+        if (ws.p_Pa[i] - jws.p_pin[i] < -tol * scale) violation = (jws.p_pin[i] - ws.p_Pa[i]) / scale;
       } else {
         const double d = jws.jt_d[i];
         if (d > 0.0) r_max = std::max(r_max, std::abs(jws.residual[i]) / d);
-        if (jws.theta[i] > 1.0 + tol) jws.full[i] = 1, ++switches;
+        if (jws.theta[i] > 1.0 + tol) violation = jws.theta[i] - 1.0;
+      }
+      if (violation > 0.0) {
+        ++switches;
+        if (!one_at_a_time) jws.full[i] = !jws.full[i];
+        else if (violation > worst) worst = violation, worst_node = i;
       }
       active += jws.full[i] ? 0 : 1;
+    }
+    // A meniscus between two nodes can leave no discrete set consistent
+    // (the node toggles with a violation of order 1e-4); keep the Newton-
+    // converged iterate with the smallest violation as the fallback answer.
+    if (one_at_a_time && r_max <= kStalledResidual && worst < stalled.violation) {
+      stalled.violation = worst;
+      stalled.residual = r_max;
+      stalled.p = ws.p_Pa;
+      stalled.theta = jws.theta;
+      stalled.full = jws.full;
+    }
+    if (worst_node >= 0) {
+      jws.full[worst_node] = !jws.full[worst_node];
+      active += jws.full[worst_node] ? -1 : 1;
     }
     s.iterations = it;
     s.active_nodes = active;
@@ -264,6 +298,15 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
     }
     SetEdgeFilmFractions(n, u, input.inlet_film_fraction, jws);
     s.iterations = it + 1;
+  }
+  if (!s.converged && !stalled.p.empty()) {
+    ws.p_Pa = stalled.p;
+    jws.theta = stalled.theta;
+    jws.full = stalled.full;
+    AssembleJfo(g, in, ws, jws);  // fluxes and Jacobian of the accepted iterate
+    s.converged = true;
+    s.change = stalled.residual;
+    s.complementarity_violation = stalled.violation;
   }
   for (int i = 0; i < n; ++i) ws.cavitated[i] = (i > 0 && i + 1 < n && !jws.full[i]) ? 1 : 0;
   jws.warm = s.converged;

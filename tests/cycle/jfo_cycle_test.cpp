@@ -93,5 +93,26 @@ TEST(JfoCycle, StarvedRingStaysPeriodicWithAThinnerFilm) {
   EXPECT_GT(rs.summary.fmep_Pa, rf.summary.fmep_Pa);
 }
 
+// A thin supply film (0.2 µm) once stalled the active set just after BDC
+// (540.5°): the inlet meniscus fell between two nodes and toggled. The
+// single-switch phase with the stalled-meniscus fallback (jfo1d.cpp) lets
+// the cycle finish, with the oil balance still closed and the accepted
+// violations reported.
+TEST(JfoCycle, ThinSupplyFilmFinishesWithTheOilBalanceClosed) {
+  Problem p = io::LoadProblem(std::string(RINGSIM_PROBLEMS_DIR) + "/starved_ring.toml");
+  p.reynolds.supply_film_m = 0.2e-6;  // at the file's 0.5° step, where it failed
+  const CycleResult r = SimulateCycle(p);
+  EXPECT_EQ(r.summary.termination, CycleTermination::kPeriodic) << r.summary.message;
+  EXPECT_LT(r.summary.oil_balance_error, 1e-6);
+  std::printf("0.2 um supply: %d steps with a stalled meniscus, largest violation %.2e; FMEP %.1f Pa\n",
+              r.summary.stalled_meniscus_steps, r.summary.max_complementarity_violation, r.summary.fmep_Pa);
+  EXPECT_LE(r.summary.max_complementarity_violation, 1e-3);
+  EXPECT_LT(r.summary.stalled_meniscus_steps, static_cast<int>(r.steps.size()) / 50);
+  for (const auto& row : r.steps) {
+    EXPECT_TRUE(std::isfinite(row.friction_N)) << row.crank_deg;
+    EXPECT_LE(row.balance_residual, p.cycle.load_tolerance) << row.crank_deg;
+  }
+}
+
 }  // namespace
 }  // namespace ringsim::cycle

@@ -38,6 +38,8 @@ struct CrankStepResult {
   double delta_min_m = 0.0;          ///< Δ(φ) extrema; 0 for a rigid ring in a round bore
   double delta_max_m = 0.0;
   double balance_residual = 0.0;     ///< relative radial-balance residual [-]
+  /// JFO: complementarity violation of an accepted stalled meniscus (0: none) [-]
+  double complementarity_violation = 0.0;
   int reynolds_solves = 0;
 };
 
@@ -72,6 +74,11 @@ struct CycleSummary {
   double oil_exchanged_per_cycle_kg = 0.0;  ///< Σ Δt |ṁ_net| [kg], the scale of the two above
   double mean_oil_film_left_m = 0.0;  ///< cycle mean of oil_film_left_m [m]
   double mean_reynolds_solves = 0.0; ///< per crank step, over all cycles run
+  /// Reported-cycle steps whose JFO solve accepted a stalled meniscus
+  /// (Reynolds1DSummary::complementarity_violation > 0) and the largest
+  /// such violation [-]; 0 when every step met the complementarity exactly.
+  int stalled_meniscus_steps = 0;
+  double max_complementarity_violation = 0.0;
   long total_reynolds_solves = 0;
   double wall_time_s = 0.0;
 };

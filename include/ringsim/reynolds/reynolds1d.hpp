@@ -38,6 +38,10 @@ struct Reynolds1DSummary {
   int iterations = 0;       ///< active-set iterations or SOR sweeps
   double change = 0.0;      ///< last Eq. 20 value Σ|Δp|/Σ|p − p_cav|
   int active_nodes = 0;     ///< cavitated (p = p_cav) interior nodes
+  /// JFO only: > 0 when the active set stalled with a meniscus between two
+  /// nodes and the best Newton-converged iterate was accepted; its largest
+  /// complementarity violation (θ − 1, or (p_pin − p)/scale), ≤ 1e-3 [-].
+  double complementarity_violation = 0.0;
 };
 
 /// Reused across calls so that the crank loop does not allocate. Holds the
