@@ -9,6 +9,7 @@
 
 #include "ringsim/common/input_error.hpp"
 #include "ringsim/cycle/conjunction.hpp"
+#include "ringsim/cycle/liner_film.hpp"
 #include "ringsim/cycle/radial_balance.hpp"
 #include "ringsim/engine/engine.hpp"
 
@@ -88,6 +89,15 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
   }
   double content_start = TotalOilContent_kg(model, prev.rho_h_kg_m2);  // before the current cycle
   double reported_start = 0.0;    // ... of the reported cycle
+  // SPEC §8: with supply = "liner" a starved ring's supply is the film it
+  // left on the liner on its previous pass (cells of b/8 along the travel;
+  // supply_film_um where it has not passed yet).
+  const bool track_liner = problem.reynolds.inlet == reynolds::Inlet::kStarved &&
+                           problem.reynolds.supply == reynolds::Supply::kLiner;
+  LinerFilm liner;
+  if (track_liner)
+    liner = LinerFilm(-b, geo.stroke_m + b, static_cast<int>(std::ceil((geo.stroke_m + 2.0 * b) / (b / 8.0))),
+                      problem.reynolds.supply_film_m);
   CycleResult result;
   std::vector<CrankStepResult> rows(steps);
   CircumferentialResult around;
@@ -118,6 +128,12 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       c.p_crankcase_Pa = gs.below_ring_Pa;
       c.temperature_K = LinerTemperature_K(problem, z);
       if (problem.reynolds.inlet == reynolds::Inlet::kStarved) c.supply_film_m = problem.reynolds.supply_film_m;
+      // The bands the leading and trailing edges sweep in this step (x = −b/2
+      // is the combustion side, so the top edge is at z − b/2).
+      const double z_before = engine::PistonPosition_m(geo, theta - dtheta_deg * std::numbers::pi / 180.0);
+      const double lead = up > 0.0 ? 0.5 * b : -0.5 * b;
+      if (track_liner)  // at least 1 nm: a zero supply would read as "flooded"
+        c.supply_film_m = std::max(1e-9, liner.Mean(z_before + lead, z + lead, problem.reynolds.supply_film_m));
       if (opt.squeeze) {
         c.dt_s = dt;
         c.rho_h_old_kg_m2 = prev.rho_h_kg_m2;
@@ -148,6 +164,7 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       if (k == 0 && cycle > 1) content_start = rows[steps - 1].oil_content_kg;
 
       const ConjunctionOutputs out = EvaluateConjunctionOutputs(model, c, ws);
+      if (track_liner) liner.Deposit(z_before - lead, z - lead, out.oil_film_left_m);
       CrankStepResult& row = rows[k];
       row.crank_deg = theta_deg;
       row.piston_position_m = z;
@@ -172,6 +189,7 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       row.cavitated_fraction = out.cavitated_fraction;
       row.trailing_film_fraction = out.trailing_film_fraction;
       row.oil_film_left_m = out.oil_film_left_m;
+      row.supply_film_m = c.supply_film_m;
       row.oil_net_inflow_kg_s = out.oil_net_inflow_kg_per_m_s * circ;
       row.oil_content_kg = out.oil_content_kg_per_m * circ;
       row.balance_residual = bal.relative_residual;
@@ -193,6 +211,10 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
     if (!periodic && cycle <= max_cycles) {
       result.steps = rows;
       result.circumferential = around;
+      if (track_liner) {
+        result.liner_z_m = liner.cell_centre_m();
+        result.liner_film_m = liner.film_m();
+      }
       reported_start = content_start;
     }
   }

@@ -393,7 +393,7 @@ void ReadOil(const Section& o, const cycle::LinerSpec& liner, lubricant::OilSpec
 
 void ReadSolver(const Section& s, reynolds::ReynoldsOptions* r, cycle::CycleOptions* c,
                 cycle::FilmModelSpec* film) {
-  s.CheckKeys({"method", "cavitation", "inlet", "supply_film_um", "nodes", "conjunction", "phi_nodes",
+  s.CheckKeys({"method", "cavitation", "inlet", "supply", "supply_film_um", "nodes", "conjunction", "phi_nodes",
                "linear_solver_2d", "cavitation_pressure_kPa", "tolerance", "max_iterations",
                "sor_relaxation", "sor_tolerance", "sor_max_sweeps", "crank_step_deg", "mode",
                "initial_film_um", "max_cycles", "periodic_tolerance_nm", "load_tolerance",
@@ -405,6 +405,9 @@ void ReadSolver(const Section& s, reynolds::ReynoldsOptions* r, cycle::CycleOpti
            "cavitation = \"jfo\" needs method = \"lcp\" (the SOR baseline solves Swift-Stieber only)");
   s.ReadEnum("inlet", &r->inlet);
   s.ReadSi("supply_film_um", detail::kMicro, detail::kPositive, &r->supply_film_m);
+  s.ReadEnum("supply", &r->supply);
+  if (r->supply == reynolds::Supply::kLiner && r->inlet != reynolds::Inlet::kStarved)
+    s.Fail("supply", "supply = \"liner\" needs inlet = \"starved\" (a flooded inlet has no supply film)");
   if (r->inlet == reynolds::Inlet::kStarved && r->cavitation != reynolds::Cavitation::kJfo)
     s.Fail("inlet", "inlet = \"starved\" needs cavitation = \"jfo\" (a starved inlet is a mass balance)");
   s.ReadInt("nodes", 5, &r->nodes);

@@ -228,6 +228,7 @@ std::string ToToml(const cycle::Problem& p, const std::string& relative_to) {
   w.Enum("method", r.method);
   w.Enum("cavitation", r.cavitation);
   w.Enum("inlet", r.inlet);
+  w.Enum("supply", r.supply);
   w.Si("supply_film_um", r.supply_film_m, kMicro);
   w.Int("nodes", r.nodes);
   w.Enum("conjunction", p.film.dimension);

@@ -41,6 +41,7 @@ const Column kColumns[] = {
     {"cavitated_fraction", [](const cycle::CrankStepResult& r) { return r.cavitated_fraction; }},
     {"trailing_film_fraction", [](const cycle::CrankStepResult& r) { return r.trailing_film_fraction; }},
     {"oil_film_left_um", [](const cycle::CrankStepResult& r) { return r.oil_film_left_m * 1e6; }},
+    {"supply_film_um", [](const cycle::CrankStepResult& r) { return r.supply_film_m * 1e6; }},
     {"oil_net_in_g_s", [](const cycle::CrankStepResult& r) { return r.oil_net_inflow_kg_s * 1e3; }},
     {"oil_content_mg", [](const cycle::CrankStepResult& r) { return r.oil_content_kg * 1e6; }},
     {"twist_rad", [](const cycle::CrankStepResult& r) { return r.twist_rad; }},
@@ -134,9 +135,19 @@ void WriteCycleOutputs(const std::string& dir, const cycle::Problem& problem,
   const std::string csv = CycleCsv(result);
   const std::string json = SummaryJson(problem, result);
   const std::string around = CircumferentialCsv(result);
+  std::string liner;
+  if (!result.liner_z_m.empty()) {
+    std::ostringstream os;
+    os.precision(10);
+    os << "z_mm,film_um\n";
+    for (std::size_t k = 0; k < result.liner_z_m.size(); ++k)
+      os << result.liner_z_m[k] * 1e3 << ',' << result.liner_film_m[k] * 1e6 << '\n';
+    liner = os.str();
+  }
   WriteFileAtomically(dir + "/cycle.csv", csv);
   WriteFileAtomically(dir + "/summary.json", json);
   if (!around.empty()) WriteFileAtomically(dir + "/film_phi.csv", around);
+  if (!liner.empty()) WriteFileAtomically(dir + "/liner_film.csv", liner);
 }
 
 }  // namespace ringsim::io

@@ -32,6 +32,7 @@ struct CrankStepResult {
   double cavitated_fraction = 0.0;
   double trailing_film_fraction = 1.0;  ///< θ of the oil leaving at the trailing edge [-]
   double oil_film_left_m = 0.0;      ///< film the ring leaves on the liner, ½ θ h at the trailing edge [m]
+  double supply_film_m = 0.0;        ///< starved inlet: supply film ahead of the ring this step [m]; 0 flooded
   double oil_net_inflow_kg_s = 0.0;  ///< net oil into the conjunction (combustion side − crankcase side) [kg/s]
   double oil_content_kg = 0.0;       ///< oil in the conjunction Σ ρθh dx · πD [kg]
   double twist_rad = 0.0;            ///< β; 0 for the rigid ring
@@ -95,6 +96,10 @@ struct CircumferentialResult {
 struct CycleResult {
   std::vector<CrankStepResult> steps;  ///< the periodic cycle, 0 ≤ θ < 720°
   CircumferentialResult circumferential;
+  /// supply = "liner": the oil film on the liner at the end of the reported
+  /// cycle, per cell along the ring travel (z below the ring's TDC
+  /// position) [m]; empty otherwise.
+  std::vector<double> liner_z_m, liner_film_m;
   std::array<StrokeSummary, 4> strokes;
   CycleSummary summary;
 };

@@ -109,6 +109,11 @@ struct EnumNames<reynolds::LinearSolver2D> {
       {{E::kLineBicgstab, "line_bicgstab"}, {E::kDirect, "direct"}}};
 };
 template <>
+struct EnumNames<reynolds::Supply> {
+  using E = reynolds::Supply;
+  static constexpr std::array<EnumEntry<E>, 2> entries{{{E::kConstant, "constant"}, {E::kLiner, "liner"}}};
+};
+template <>
 struct EnumNames<reynolds::Inlet> {
   using E = reynolds::Inlet;
   static constexpr std::array<EnumEntry<E>, 2> entries{{{E::kFlooded, "flooded"}, {E::kStarved, "starved"}}};

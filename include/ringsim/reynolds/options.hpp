@@ -19,6 +19,12 @@ enum class Cavitation { kSwiftStieber, kJfo };
 /// from mass conservation. Needs cavitation = kJfo.
 enum class Inlet { kFlooded, kStarved };
 
+/// Where a starved inlet's supply film comes from (SPEC §8). kConstant:
+/// supply_film_m ahead of the ring on every stroke. kLiner: the film the ring
+/// itself left on the liner on its previous pass, tracked along the liner
+/// (cycle/liner_film.hpp); supply_film_m where it has not passed yet.
+enum class Supply { kConstant, kLiner };
+
 /// kLcp: primal–dual active-set (semismooth Newton) on the tridiagonal
 /// system, with pressure-dependent viscosity/density updated inside the
 /// same iteration. kSor: the seed's projected successive over-relaxation
@@ -30,6 +36,7 @@ struct ReynoldsOptions {
   Cavitation cavitation = Cavitation::kSwiftStieber;
   Method method = Method::kLcp;
   Inlet inlet = Inlet::kFlooded;
+  Supply supply = Supply::kConstant;  ///< starved inlet only
   double supply_film_m = 1e-6;        ///< starved inlet: oil film on the liner ahead of the ring [m], > 0
   double cavitation_pressure_Pa = 101325.0;  ///< p_cav, absolute [Pa]
   /// LCP convergence: the natural residual max|min(p − p_cav, F/A_ii)| is at
