@@ -2,6 +2,7 @@
 #include "ringsim/cycle/simulator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -38,6 +39,48 @@ struct StepState {
   double h_min_m;
   double h_before_m;  ///< h_m one step earlier (0 = none), for extrapolation
   std::vector<double> rho_h_kg_m2;  ///< ρh per node at this step (squeeze history)
+};
+
+/// The converged h_m and pressures of the last three crank steps, newest
+/// first, from which the next step's starting point is extrapolated.
+/// h_m and p(x) are smooth in time, so a quadratic in the step index leaves
+/// a starting residual of order Δθ³: the combined Newton iteration
+/// (film_balance.hpp) then mostly converges after one step, two film
+/// evaluations, where the last step's pressures moved along dp/dh_m alone
+/// left a residual of order Δθ (the speed, gas pressures and squeeze
+/// history change too) and needed three or four.
+class StepHistory {
+ public:
+  explicit StepHistory(int nodes) {
+    for (auto& p : p_) p.assign(nodes, 0.0);
+  }
+  void Push(double h_min_m, const std::vector<double>& p_Pa) {
+    std::rotate(p_.rbegin(), p_.rbegin() + 1, p_.rend());  // oldest becomes newest, no allocation
+    std::copy(p_Pa.begin(), p_Pa.end(), p_[0].begin());
+    h_ = {h_min_m, h_[0], h_[1]};
+    count_ = std::min(count_ + 1, 3);
+  }
+  /// Writes the extrapolated interior pressures (≥ p_cav) into p_Pa and
+  /// returns the extrapolated h_m they belong to; 0 when there is not
+  /// enough history or the extrapolation leaves [h/2, 2h] of the last step
+  /// (then the caller keeps its usual guess).
+  double Extrapolate(double p_cav_Pa, std::vector<double>& p_Pa) const {
+    if (count_ < 2) return 0.0;
+    // Lagrange weights at step k+1 from steps k, k−1(, k−2).
+    const bool quadratic = count_ == 3;
+    const double w0 = quadratic ? 3.0 : 2.0, w1 = quadratic ? -3.0 : -1.0, w2 = quadratic ? 1.0 : 0.0;
+    const double h = w0 * h_[0] + w1 * h_[1] + w2 * h_[2];
+    if (!(h >= 0.5 * h_[0] && h <= 2.0 * h_[0])) return 0.0;
+    const int n = static_cast<int>(p_Pa.size());
+    for (int i = 1; i + 1 < n; ++i)
+      p_Pa[i] = std::max(p_cav_Pa, w0 * p_[0][i] + w1 * p_[1][i] + w2 * p_[2][i]);
+    return h;
+  }
+
+ private:
+  std::array<std::vector<double>, 3> p_;
+  std::array<double, 3> h_{};
+  int count_ = 0;
 };
 
 void SummariseStrokes(CycleResult& r) {
@@ -89,6 +132,10 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       prev.rho_h_kg_m2[i] = rho0 * (opt.initial_film_m + model.profile_node_m()[i]);
   }
   const bool jfo = problem.reynolds.cavitation == reynolds::Cavitation::kJfo;
+  // SOR stops on a relative change, so its results depend on the start:
+  // it keeps the plain warm start (and JFO its own θ history).
+  const bool extrapolate = !jfo && problem.reynolds.method == reynolds::Method::kLcp;
+  StepHistory history(n);
   double content_start = 0.0;     // oil content before the first step of the current cycle
   double reported_start = 0.0;    // ... of the reported cycle
   for (int i = 1; i + 1 < n; ++i) content_start += prev.rho_h_kg_m2[i];
@@ -125,6 +172,13 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       double guess = prev.h_min_m;
       if (prev.h_before_m > 0.0)
         guess = prev.h_min_m * std::clamp(prev.h_min_m / prev.h_before_m, 0.5, 2.0);
+      // LCP with Swift–Stieber: start from h_m and p extrapolated together
+      // (StepHistory). The pressures then belong to that h_m, which tells
+      // the solver's dp/dh_m predictor there is nothing to shift.
+      if (extrapolate && ws.reynolds.warm) {
+        const double h_x = history.Extrapolate(problem.reynolds.cavitation_pressure_Pa, ws.reynolds.p_Pa);
+        if (h_x > 0.0) guess = ws.last_h_min_m = h_x;
+      }
       const BalanceSummary bal = SolveRadialBalance(model, c, applied, guess, ws);
       solves += bal.reynolds_solves;
       ++step_count;
@@ -177,6 +231,7 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
 
       prev.h_before_m = prev.h_min_m;
       prev.h_min_m = bal.h_min_m;
+      if (extrapolate) history.Push(bal.h_min_m, ws.reynolds.p_Pa);
       // Squeeze history: the oil content ρh, or ρθh with the film fraction
       // transported by JFO (SPEC §5), which makes reformation mass-conserving.
       for (int i = 0; i < n; ++i)
