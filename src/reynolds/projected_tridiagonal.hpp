@@ -69,4 +69,61 @@ inline void SolveSplitProjected(const std::vector<double>& lower, std::vector<do
   }
 }
 
+/// One one-sided obstacle problem on rows [a, b] (a ≤ b): free toward row a
+/// when `free_at_a` (else toward b), active toward the other end, whose
+/// outer neighbour (x[b+1], resp. x[a−1]) is known in x and not folded.
+/// The coupling at the free end must already be in rhs. As above:
+/// eliminate from the free end, substitute back from the active end with
+/// the projection onto x ≥ lo.
+inline void SolveOneSidedProjected(const std::vector<double>& lower, std::vector<double>& diag,
+                                   const std::vector<double>& upper, std::vector<double>& rhs,
+                                   const std::vector<double>& lo, int a, int b, bool free_at_a,
+                                   std::vector<double>& x) {
+  if (free_at_a) {
+    diag[a] = 1.0 / diag[a];
+    for (int i = a + 1; i <= b; ++i) {
+      const double m = lower[i] * diag[i - 1];
+      diag[i] = 1.0 / (diag[i] - m * upper[i - 1]);
+      rhs[i] -= m * rhs[i - 1];
+    }
+    for (int i = b; i >= a; --i) x[i] = std::max(lo[i], (rhs[i] - upper[i] * x[i + 1]) * diag[i]);
+  } else {
+    diag[b] = 1.0 / diag[b];
+    for (int j = b - 1; j >= a; --j) {
+      const double m = upper[j] * diag[j + 1];
+      diag[j] = 1.0 / (diag[j] - m * lower[j + 1]);
+      rhs[j] -= m * rhs[j + 1];
+    }
+    for (int j = a; j <= b; ++j) x[j] = std::max(lo[j], (rhs[j] - lower[j] * x[j - 1]) * diag[j]);
+  }
+}
+
+/// The direct step for several active blocks: x = lo at the split nodes
+/// splits[0] < … < splits[m−1] (one per block), which cut rows [first, last]
+/// into m + 1 segments, each a one-sided obstacle problem (free toward its
+/// left end when free_left[j], for segment j between splits j−1 and j).
+/// Segment 0 must be free toward `first` and segment m toward `last`
+/// (their outer couplings folded by the caller, as SolveSplitProjected);
+/// the caller chooses the splits so that every middle segment has active
+/// nodes on at most one side. Exact when that structure is the solution's;
+/// otherwise a guess, as above.
+inline void SolveMultiSplitProjected(const std::vector<double>& lower, std::vector<double>& diag,
+                                     const std::vector<double>& upper, std::vector<double>& rhs,
+                                     const std::vector<double>& lo, int first, int last,
+                                     const std::vector<int>& splits, const std::vector<char>& free_left,
+                                     int m, std::vector<double>& x) {
+  for (int j = 0; j < m; ++j) x[splits[j]] = lo[splits[j]];
+  for (int j = 0; j <= m; ++j) {
+    const int a = j == 0 ? first : splits[j - 1] + 1;
+    const int b = j == m ? last : splits[j] - 1;
+    if (a > b) continue;
+    const bool free_at_a = j == 0 ? true : (j == m ? false : free_left[j] != 0);
+    // Fold the known split value next to the free end (the boundary
+    // couplings at first/last are the caller's).
+    if (free_at_a && a > first) rhs[a] -= lower[a] * x[a - 1];
+    if (!free_at_a && b < last) rhs[b] -= upper[b] * x[b + 1];
+    SolveOneSidedProjected(lower, diag, upper, rhs, lo, a, b, free_at_a, x);
+  }
+}
+
 }  // namespace ringsim::reynolds::detail

@@ -40,27 +40,48 @@ void InitialGuess(const Reynolds1DInput& in, double p_cav, Reynolds1DWorkspace& 
   }
 }
 
-/// The split node of a direct complementarity step (projected_tridiagonal.hpp):
-/// when the cavitated set of the current iterate is one block, its most
-/// strongly cavitated node (largest F_i/A_ii − (p_i − p_cav)), which is
-/// the most likely to stay cavitated; −1 when the set is empty or not one
-/// block (then the active-set step is used).
-int SplitNode(const Reynolds1DWorkspace& ws, int n, double p_cav) {
-  int first = -1, last = -1;
+/// The split nodes of a direct complementarity step (projected_tridiagonal.hpp)
+/// for the cavitated set of the current iterate, one per block, into
+/// ws.splits; returns the number of blocks (0: the set is empty). A block's
+/// split is its most strongly cavitated node (largest F_i/A_ii − (p_i − p_cav)),
+/// the most likely to stay cavitated — except after a block with cavitated
+/// nodes right of its split, where the next block's first node is taken so
+/// that the segment between them has active nodes on one side only (the
+/// segments are one-sided problems; ws.split_free_left says which way).
+int FindSplits(Reynolds1DWorkspace& ws, int n, double p_cav) {
+  int blocks = 0;
+  bool active_right_of_split = false;  // of the previous block
   for (int i = 1; i + 1 < n; ++i) {
     if (!ws.cavitated[i]) continue;
-    if (first < 0) first = i;
-    else if (last != i - 1) return -1;  // a second block
-    last = i;
+    const int first = i;
+    while (i + 2 < n && ws.cavitated[i + 1]) ++i;
+    const int last = i;
+    int split = first;
+    if (blocks > 0 && active_right_of_split) {
+      ws.split_free_left[blocks] = 0;  // segment: cavitated, then free toward this block
+    } else {
+      double depth = -INFINITY;
+      for (int k = first; k <= last; ++k) {
+        const double d = ws.residual[k] / ws.a_diag[k] - (ws.p_Pa[k] - p_cav);
+        if (d > depth) depth = d, split = k;
+      }
+      if (blocks > 0) ws.split_free_left[blocks] = 1;  // free, then cavitated toward the split
+    }
+    ws.splits[blocks++] = split;
+    active_right_of_split = split < last;
   }
-  if (first < 0) return -1;
-  int best = first;
-  double depth = -INFINITY;
-  for (int i = first; i <= last; ++i) {
-    const double d = ws.residual[i] / ws.a_diag[i] - (ws.p_Pa[i] - p_cav);
-    if (d > depth) depth = d, best = i;
-  }
-  return best;
+  return blocks;
+}
+
+/// The direct step on rows [1, n−2] with the splits of FindSplits: one
+/// block by the interleaved two-sided solve, several segment by segment.
+void SolveProjectedStep(Reynolds1DWorkspace& ws, int n, int blocks) {
+  if (blocks == 1)
+    detail::SolveSplitProjected(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.t_bound, 1, n - 2,
+                                ws.splits[0], ws.scratch);
+  else
+    detail::SolveMultiSplitProjected(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.t_bound, 1, n - 2,
+                                     ws.splits, ws.split_free_left, blocks, ws.scratch);
 }
 
 /// Semismooth Newton / primal–dual active-set method (Hintermüller, Ito &
@@ -133,10 +154,10 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
     // Newton step δ. Dirichlet edges: δ = 0.
     ws.p_prev = ws.p_Pa;
     have_previous = true;
-    const int split = projected_steps ? SplitNode(ws, n, p_cav) : -1;
-    if (split > 0) {
-      // One cavitated block: solve the linearised complementarity problem
-      // p + δ ≥ p_cav, F + J δ ≥ 0 directly, which places both edges of the
+    const int blocks = projected_steps ? FindSplits(ws, n, p_cav) : 0;
+    if (blocks > 0) {
+      // Solve the linearised complementarity problem p + δ ≥ p_cav,
+      // F + J δ ≥ 0 directly, which places both edges of every cavitated
       // block at once (projected_tridiagonal.hpp).
       for (int i = 1; i + 1 < n; ++i) {
         ws.t_lower[i] = ws.lower[i];
@@ -147,8 +168,7 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
       }
       ws.t_lower[1] = 0.0;
       ws.t_upper[n - 2] = 0.0;
-      detail::SolveSplitProjected(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.t_bound, 1, n - 2,
-                                  split, ws.scratch);
+      SolveProjectedStep(ws, n, blocks);
       for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.scratch[i];
       s.iterations = it + 1;
       continue;
@@ -230,6 +250,8 @@ void Reynolds1DWorkspace::Resize(int nodes) {
   k_face.assign(nodes - 1, 0.0);
   couette_face.assign(nodes - 1, 0.0);
   cavitated.assign(nodes, 0);
+  splits.assign(nodes, 0);
+  split_free_left.assign(nodes, 0);
   warm = false;
 }
 
@@ -454,10 +476,10 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
     h_next = std::clamp(h_next, 0.25 * h, 4.0 * h);
     h_next = std::clamp(h_next, bal.min_film_m, bal.max_film_m);
     const double dh = h_next - h;
-    const int split = it < kProjectedIterations ? SplitNode(ws, n, p_cav) : -1;
-    if (split > 0) {
-      // One cavitated block: the linearised complementarity problem at the
-      // new h_m, F + J δ + ∂F/∂h δh ≥ 0, solved directly (as SolveActiveSet).
+    const int blocks = it < kProjectedIterations ? FindSplits(ws, n, p_cav) : 0;
+    if (blocks > 0) {
+      // The linearised complementarity problem at the new h_m,
+      // F + J δ + ∂F/∂h δh ≥ 0, solved directly (as SolveActiveSet).
       for (int i = 1; i + 1 < n; ++i) {
         ws.t_lower[i] = ws.lower[i];
         ws.t_upper[i] = ws.upper[i];
@@ -467,8 +489,7 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
       }
       ws.t_lower[1] = 0.0;
       ws.t_upper[n - 2] = 0.0;
-      detail::SolveSplitProjected(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.t_bound, 1, n - 2,
-                                  split, ws.scratch);
+      SolveProjectedStep(ws, n, blocks);
       for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.scratch[i];
     } else {
       for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.b_step[i] + ws.dp_dh[i] * dh;

@@ -67,6 +67,10 @@ struct Reynolds1DWorkspace {
   std::vector<double> a_diag;     ///< diagonal of A (scales the natural residual)
   std::vector<double> t_lower, t_diag, t_rhs, t_upper;  ///< Thomas-solve scratch
   std::vector<double> t_bound;    ///< lower bound p_cav − p of a direct complementarity step
+  /// Split nodes of a direct complementarity step, one per cavitated block,
+  /// and per segment between two splits whether it is free toward its left.
+  std::vector<int> splits;
+  std::vector<char> split_free_left;
   std::vector<double> p_prev, scratch;
   /// dp/dh_m of the last LoadSensitivity, valid while p is that solve's.
   std::vector<double> dp_dh;
