@@ -173,13 +173,19 @@ ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
   // the kinematics at exactly 0° and 180°) counts as rest.
   constexpr double kRestSpeed_m_s = 1e-9;
   const double sign = U > kRestSpeed_m_s ? 1.0 : (U < -kRestSpeed_m_s ? -1.0 : 0.0);
+  // ∫ τ0 A_e/A dx from the areas above; ∫ ς W_a/A dx is ς times the face's
+  // asperity load at h_m, tabulated (face_asperity_load.hpp) — summing the
+  // pressure node by node here cost as much as a film evaluation. h_m is
+  // the film at the lowest node of the profile (s = 0 there).
+  const int i_min = static_cast<int>(std::min_element(h.begin(), h.end()) - h.begin());
+  double asperity_load, asperity_slope;
+  model.face_asperity_load().Evaluate(h[i_min], &asperity_load, &asperity_slope);
+  const double tau0 = asp.spec().enabled ? asp.spec().eyring_stress_Pa : 0.0;
   out.friction_boundary_N_per_m =
-      sign * Integrate(n, dx, [&](int i) {
-        return h[i] < h_contact ? asp.BoundaryShear_Pa(h[i], area[i]) : 0.0;
-      });
+      sign * (tau0 * Integrate(n, dx, [&](int i) { return area[i]; }) +
+              asp.spec().boundary_shear_coefficient * asperity_load);
 
   // Oil flow through the conjunction, at the face next to the minimum film.
-  const int i_min = static_cast<int>(std::min_element(h.begin(), h.end()) - h.begin());
   const int face = std::min(i_min, n - 2);
   out.mass_flow_kg_per_m_s = reynolds::FaceMassFlux(g, rs, face);
   out.viscosity_at_min_film_Pa_s = rs.eta_Pa_s[i_min];
