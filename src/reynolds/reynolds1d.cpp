@@ -73,6 +73,27 @@ int FindSplits(Reynolds1DWorkspace& ws, int n, double p_cav) {
   return blocks;
 }
 
+/// The Newton step J δ = −F on all interior rows into ws.scratch; returns
+/// the node where p + δ is lowest if that is below p_cav, else −1.
+int UnconstrainedStep(Reynolds1DWorkspace& ws, int n, double p_cav) {
+  for (int i = 1; i + 1 < n; ++i) {
+    ws.t_lower[i] = ws.lower[i];
+    ws.t_upper[i] = ws.upper[i];
+    ws.t_diag[i] = ws.diag[i];
+    ws.t_rhs[i] = -ws.residual[i];
+  }
+  ws.t_lower[1] = 0.0;
+  ws.t_upper[n - 2] = 0.0;
+  detail::SolveTridiagonal(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, 1, n - 2, ws.scratch);
+  int lowest = -1;
+  double gap = 0.0;
+  for (int i = 1; i + 1 < n; ++i) {
+    const double g = ws.p_Pa[i] + ws.scratch[i] - p_cav;
+    if (g < gap) gap = g, lowest = i;
+  }
+  return lowest;
+}
+
 /// The direct step on rows [1, n−2] with the splits of FindSplits: one
 /// block by the interleaved two-sided solve, several segment by segment.
 void SolveProjectedStep(Reynolds1DWorkspace& ws, int n, int blocks) {
@@ -154,7 +175,23 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
     // Newton step δ. Dirichlet edges: δ = 0.
     ws.p_prev = ws.p_Pa;
     have_previous = true;
-    const int blocks = projected_steps ? FindSplits(ws, n, p_cav) : 0;
+    int blocks = projected_steps ? FindSplits(ws, n, p_cav) : 0;
+    if (projected_steps && active == 0) {
+      // Nothing cavitated (a cold start from the linear guess): the
+      // unconstrained Newton step, the active-set step for an empty set,
+      // shows where the film would fall below p_cav; its lowest node seeds
+      // one block for the direct step, which then finds the whole zone at
+      // once (an active-set iteration from the unconstrained step's
+      // negative region needs a few more assemblies).
+      int lowest = UnconstrainedStep(ws, n, p_cav);
+      if (lowest < 0) {
+        for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.scratch[i];
+        s.iterations = it + 1;
+        continue;
+      }
+      ws.splits[0] = lowest;
+      blocks = 1;
+    }
     if (blocks > 0) {
       // Solve the linearised complementarity problem p + δ ≥ p_cav,
       // F + J δ ≥ 0 directly, which places both edges of every cavitated
