@@ -49,6 +49,24 @@ void UpdateProperties(const lubricant::IsothermalOil& oil, Reynolds1DWorkspace& 
   ws.properties_valid = true;
 }
 
+void UniformProperties(const lubricant::IsothermalOil& oil, double p_Pa, Reynolds1DWorkspace& ws) {
+  const int n = static_cast<int>(ws.p_Pa.size());
+  double mu1, dlneta, rho, drho;
+  oil.Viscosity(p_Pa, &mu1, &dlneta);
+  oil.Density(p_Pa, &rho, &drho);
+  for (int i = 0; i < n; ++i) {
+    const double eta = mu1 * ws.thinning[i];
+    ws.p_properties_Pa[i] = NAN;  // matches no pressure: evaluated next time
+    ws.eta_Pa_s[i] = eta;
+    ws.dlneta_dp[i] = dlneta;
+    ws.rho_kg_m3[i] = rho;
+    ws.drho_dp[i] = drho;
+    ws.rho_over_eta[i] = rho / eta;
+    ws.d_rho_over_eta_dp[i] = (drho - rho * dlneta) / eta;
+  }
+  ws.properties_valid = true;
+}
+
 void Assemble(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWorkspace& ws, bool jacobian) {
   const int n = g.nodes();
   const double dx = g.dx_m;

@@ -26,6 +26,11 @@ void BeginProperties(const lubricant::Lubricant& oil, const lubricant::Isotherma
 /// p_cav, cost nothing after the first iteration.
 void UpdateProperties(const lubricant::IsothermalOil& oil, Reynolds1DWorkspace& ws);
 
+/// The same properties at every node, those of the oil at p_Pa (a cold
+/// start's first iteration). Marks every node for evaluation by the next
+/// UpdateProperties.
+void UniformProperties(const lubricant::IsothermalOil& oil, double p_Pa, Reynolds1DWorkspace& ws);
+
 /// Finite-volume rows of F(p) = A p − b for the interior nodes: the negated
 /// mass balance of each control volume, (flux out − flux in) + dx ∂t(ρh).
 /// With `jacobian`, lower/diag/upper receive ∂F/∂p including the pressure

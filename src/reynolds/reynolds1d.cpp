@@ -113,7 +113,7 @@ void SolveProjectedStep(Reynolds1DWorkspace& ws, int n, int blocks) {
 /// Jacobian stays tridiagonal), so both converge in the same loop.
 Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oil,
                                  const ReynoldsOptions& opt, const Reynolds1DInput& in,
-                                 Reynolds1DWorkspace& ws) {
+                                 bool cold, Reynolds1DWorkspace& ws) {
   const int n = g.nodes();
   const double p_cav = opt.cavitation_pressure_Pa;
   const bool nonlinear = PressureDependent(oil);
@@ -133,7 +133,14 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
   for (int it = 0; it < limit; ++it) {
     const bool projected_steps = it < kProjectedIterations;
     if (it == 0 || nonlinear) {
-      UpdateProperties(iso, ws);
+      // From the linear guess the first step only has to find the
+      // cavitated zone; the guess's pressures (between the edge values) are
+      // nowhere near the film's, so ρ and η per node would be no better
+      // than the oil at the mean edge pressure, evaluated once.
+      if (it == 0 && cold && nonlinear)
+        detail::UniformProperties(iso, std::max(p_cav, 0.5 * (in.p_combustion_Pa + in.p_crankcase_Pa)), ws);
+      else
+        UpdateProperties(iso, ws);
       Assemble(g, in, ws, /*jacobian=*/nonlinear);
     } else {
       for (int i = 1; i + 1 < n; ++i)
@@ -301,13 +308,14 @@ Reynolds1DSummary SolveReynolds1D(const Grid1D& grid, const lubricant::Lubricant
       (input.dt_s > 0.0 && static_cast<int>(input.rho_h_old_kg_m2.size()) != n))
     throw SolverError("SolveReynolds1D: film arrays do not match the grid");
   ws.Resize(n);
-  if (!ws.warm) InitialGuess(input, options.cavitation_pressure_Pa, ws);
+  const bool cold = !ws.warm;
+  if (cold) InitialGuess(input, options.cavitation_pressure_Pa, ws);
   ws.p_Pa[0] = input.p_combustion_Pa;
   ws.p_Pa[n - 1] = input.p_crankcase_Pa;
   ws.cavitated[0] = ws.cavitated[n - 1] = 0;
   const Reynolds1DSummary s = options.method == Method::kSor
                                   ? SolveSor(grid, oil, options, input, ws)
-                                  : SolveActiveSet(grid, oil, options, input, ws);
+                                  : SolveActiveSet(grid, oil, options, input, cold, ws);
   ws.warm = s.converged;
   ws.dp_dh_valid = false;  // p is new
   return s;
