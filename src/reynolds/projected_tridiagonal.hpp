@@ -126,4 +126,120 @@ inline void SolveMultiSplitProjected(const std::vector<double>& lower, std::vect
   }
 }
 
+// Two right-hand sides: the direct step x for `rhs` as above, and, for the
+// active set that step finds, the solution y of the equality system with
+// `rhs_b` on the free rows and y = 0 on the active ones (the film balance's
+// sensitivity dp/dh_m). The elimination is shared: from a free end, the
+// rows eliminated are all free until the active end, where the projected
+// substitution starts; y is pinned while x is, and free after the first
+// free node.
+
+/// SolveSplitProjected with a second right-hand side rhs_b (overwritten),
+/// solved into y (y = 0 at the split and the active nodes).
+inline void SolveSplitProjected2(const std::vector<double>& lower, std::vector<double>& diag,
+                                 const std::vector<double>& upper, std::vector<double>& rhs,
+                                 std::vector<double>& rhs_b, const std::vector<double>& lo, int first,
+                                 int last, int split, std::vector<double>& x, std::vector<double>& y) {
+  x[split] = lo[split];
+  y[split] = 0.0;
+  const int n_left = split - first, n_right = last - split;
+  const int n = std::max(n_left, n_right);
+  for (int k = 0; k < n; ++k) {
+    if (k < n_left) {
+      const int i = first + k;
+      if (k > 0) {
+        const double m = lower[i] * diag[i - 1];
+        diag[i] -= m * upper[i - 1];
+        rhs[i] -= m * rhs[i - 1];
+        rhs_b[i] -= m * rhs_b[i - 1];
+      }
+      diag[i] = 1.0 / diag[i];
+    }
+    if (k < n_right) {
+      const int j = last - k;
+      if (k > 0) {
+        const double m = upper[j] * diag[j + 1];
+        diag[j] -= m * lower[j + 1];
+        rhs[j] -= m * rhs[j + 1];
+        rhs_b[j] -= m * rhs_b[j + 1];
+      }
+      diag[j] = 1.0 / diag[j];
+    }
+  }
+  bool left_free = false, right_free = false;
+  for (int k = 1; k <= n; ++k) {
+    if (k <= n_left) {
+      const int i = split - k;
+      x[i] = std::max(lo[i], (rhs[i] - upper[i] * x[i + 1]) * diag[i]);
+      left_free = left_free || x[i] > lo[i];
+      y[i] = left_free ? (rhs_b[i] - upper[i] * y[i + 1]) * diag[i] : 0.0;
+    }
+    if (k <= n_right) {
+      const int j = split + k;
+      x[j] = std::max(lo[j], (rhs[j] - lower[j] * x[j - 1]) * diag[j]);
+      right_free = right_free || x[j] > lo[j];
+      y[j] = right_free ? (rhs_b[j] - lower[j] * y[j - 1]) * diag[j] : 0.0;
+    }
+  }
+}
+
+/// SolveOneSidedProjected with a second right-hand side (as above); the
+/// known neighbour at the active end has y = 0.
+inline void SolveOneSidedProjected2(const std::vector<double>& lower, std::vector<double>& diag,
+                                    const std::vector<double>& upper, std::vector<double>& rhs,
+                                    std::vector<double>& rhs_b, const std::vector<double>& lo, int a,
+                                    int b, bool free_at_a, std::vector<double>& x,
+                                    std::vector<double>& y) {
+  bool free = false;
+  if (free_at_a) {
+    diag[a] = 1.0 / diag[a];
+    for (int i = a + 1; i <= b; ++i) {
+      const double m = lower[i] * diag[i - 1];
+      diag[i] = 1.0 / (diag[i] - m * upper[i - 1]);
+      rhs[i] -= m * rhs[i - 1];
+      rhs_b[i] -= m * rhs_b[i - 1];
+    }
+    for (int i = b; i >= a; --i) {
+      x[i] = std::max(lo[i], (rhs[i] - upper[i] * x[i + 1]) * diag[i]);
+      free = free || x[i] > lo[i];
+      y[i] = free ? (rhs_b[i] - upper[i] * y[i + 1]) * diag[i] : 0.0;
+    }
+  } else {
+    diag[b] = 1.0 / diag[b];
+    for (int j = b - 1; j >= a; --j) {
+      const double m = upper[j] * diag[j + 1];
+      diag[j] = 1.0 / (diag[j] - m * lower[j + 1]);
+      rhs[j] -= m * rhs[j + 1];
+      rhs_b[j] -= m * rhs_b[j + 1];
+    }
+    for (int j = a; j <= b; ++j) {
+      x[j] = std::max(lo[j], (rhs[j] - lower[j] * x[j - 1]) * diag[j]);
+      free = free || x[j] > lo[j];
+      y[j] = free ? (rhs_b[j] - lower[j] * y[j - 1]) * diag[j] : 0.0;
+    }
+  }
+}
+
+/// SolveMultiSplitProjected with a second right-hand side (as above).
+inline void SolveMultiSplitProjected2(const std::vector<double>& lower, std::vector<double>& diag,
+                                      const std::vector<double>& upper, std::vector<double>& rhs,
+                                      std::vector<double>& rhs_b, const std::vector<double>& lo,
+                                      int first, int last, const std::vector<int>& splits,
+                                      const std::vector<char>& free_left, int m,
+                                      std::vector<double>& x, std::vector<double>& y) {
+  for (int j = 0; j < m; ++j) {
+    x[splits[j]] = lo[splits[j]];
+    y[splits[j]] = 0.0;
+  }
+  for (int j = 0; j <= m; ++j) {
+    const int a = j == 0 ? first : splits[j - 1] + 1;
+    const int b = j == m ? last : splits[j] - 1;
+    if (a > b) continue;
+    const bool free_at_a = j == 0 ? true : (j == m ? false : free_left[j] != 0);
+    if (free_at_a && a > first) rhs[a] -= lower[a] * x[a - 1];  // y = 0 there
+    if (!free_at_a && b < last) rhs[b] -= upper[b] * x[b + 1];
+    SolveOneSidedProjected2(lower, diag, upper, rhs, rhs_b, lo, a, b, free_at_a, x, y);
+  }
+}
+
 }  // namespace ringsim::reynolds::detail

@@ -73,6 +73,18 @@ int FindSplits(Reynolds1DWorkspace& ws, int n, double p_cav) {
   return blocks;
 }
 
+/// SolveProjectedStep with the second right-hand side ws.b_rhs, whose
+/// solution for the active set found goes into ws.dp_dh.
+void SolveProjectedStep2(Reynolds1DWorkspace& ws, int n, int blocks) {
+  if (blocks == 1)
+    detail::SolveSplitProjected2(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.b_rhs, ws.t_bound, 1,
+                                 n - 2, ws.splits[0], ws.scratch, ws.dp_dh);
+  else
+    detail::SolveMultiSplitProjected2(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.b_rhs, ws.t_bound,
+                                      1, n - 2, ws.splits, ws.split_free_left, blocks, ws.scratch,
+                                      ws.dp_dh);
+}
+
 /// The Newton step J δ = −F on all interior rows into ws.scratch; returns
 /// the node where p + δ is lowest if that is below p_cav, else −1.
 int UnconstrainedStep(Reynolds1DWorkspace& ws, int n, double p_cav) {
@@ -480,35 +492,37 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
       ws.dp_dh_valid = have_sensitivity;  // dp/dh_m of the last step's active set
       return r;
     }
-    // Bordered Newton step. For the current active set: J δ0 = −F and
-    // J y = −∂F/∂h_m on free rows (cavitated rows pinned: δ0 = p_cav − p,
-    // y = 0), one factorisation for both. Then the load row
+    // Bordered Newton step: δp = δ0 + y δh, with J δ0 = −F and
+    // J y = −∂F/∂h_m on the free rows (cavitated rows pinned: δ0 = p_cav − p,
+    // y = 0), one elimination for both. Then the load row
     //   Σ w (δ0 + y δh) + W_a' δh = −residual
-    // gives δh, and δp = δ0 + y δh.
+    // gives δh. While the cavitated set is one or a few blocks, δ0 is the
+    // direct complementarity step at fixed h_m (projected_tridiagonal.hpp),
+    // which places the blocks' edges at once, and y belongs to the set that
+    // step finds; otherwise δ0 is the active-set step for the current set.
     const FilmShiftDerivative minus_dF_dh(g, in, ws);
+    const int blocks = it < kProjectedIterations ? FindSplits(ws, n, p_cav) : 0;
+    std::vector<double>& step = blocks > 0 ? ws.scratch : ws.b_step;
     for (int i = 1; i + 1 < n; ++i) {
-      ws.b_sensitivity[i] = minus_dF_dh(i);
-      if (ws.cavitated[i]) {
-        ws.t_lower[i] = ws.t_upper[i] = 0.0;
-        ws.t_diag[i] = 1.0;
-        ws.t_rhs[i] = p_cav - ws.p_Pa[i];
-        ws.b_rhs[i] = 0.0;
-      } else {
-        ws.t_lower[i] = ws.lower[i];
-        ws.t_upper[i] = ws.upper[i];
-        ws.t_diag[i] = ws.diag[i];
-        ws.t_rhs[i] = -ws.residual[i];
-        ws.b_rhs[i] = ws.b_sensitivity[i];
-      }
+      const bool pinned = blocks == 0 && ws.cavitated[i];
+      ws.t_lower[i] = pinned ? 0.0 : ws.lower[i];
+      ws.t_upper[i] = pinned ? 0.0 : ws.upper[i];
+      ws.t_diag[i] = pinned ? 1.0 : ws.diag[i];
+      ws.t_rhs[i] = pinned ? p_cav - ws.p_Pa[i] : -ws.residual[i];
+      ws.b_rhs[i] = pinned ? 0.0 : minus_dF_dh(i);
+      ws.t_bound[i] = p_cav - ws.p_Pa[i];
     }
     ws.t_lower[1] = 0.0;
     ws.t_upper[n - 2] = 0.0;
     ws.dp_dh[0] = ws.dp_dh[n - 1] = 0.0;
-    detail::SolveTridiagonal2(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.b_rhs, 1, n - 2,
-                              ws.b_step, ws.dp_dh);
+    if (blocks > 0)
+      SolveProjectedStep2(ws, n, blocks);
+    else
+      detail::SolveTridiagonal2(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.b_rhs, 1, n - 2,
+                                ws.b_step, ws.dp_dh);
     double dW0 = 0.0, dWdh = 0.0;
     for (int i = 1; i + 1 < n; ++i) {
-      dW0 += ws.b_step[i];
+      dW0 += step[i];
       dWdh += ws.dp_dh[i];
     }
     dW0 *= dx;
@@ -521,24 +535,7 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
     h_next = std::clamp(h_next, 0.25 * h, 4.0 * h);
     h_next = std::clamp(h_next, bal.min_film_m, bal.max_film_m);
     const double dh = h_next - h;
-    const int blocks = it < kProjectedIterations ? FindSplits(ws, n, p_cav) : 0;
-    if (blocks > 0) {
-      // The linearised complementarity problem at the new h_m,
-      // F + J δ + ∂F/∂h δh ≥ 0, solved directly (as SolveActiveSet).
-      for (int i = 1; i + 1 < n; ++i) {
-        ws.t_lower[i] = ws.lower[i];
-        ws.t_upper[i] = ws.upper[i];
-        ws.t_diag[i] = ws.diag[i];
-        ws.t_rhs[i] = -ws.residual[i] + ws.b_sensitivity[i] * dh;
-        ws.t_bound[i] = p_cav - ws.p_Pa[i];
-      }
-      ws.t_lower[1] = 0.0;
-      ws.t_upper[n - 2] = 0.0;
-      SolveProjectedStep(ws, n, blocks);
-      for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.scratch[i];
-    } else {
-      for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.b_step[i] + ws.dp_dh[i] * dh;
-    }
+    for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += step[i] + ws.dp_dh[i] * dh;
     if (h_next == h && (h == bal.min_film_m || h == bal.max_film_m) && it > 0) break;  // on a bound
     h = h_next;
   }
