@@ -95,5 +95,62 @@ TEST(ProjectedTridiagonal, OneBlockAgreesWithTheInterleavedSolve) {
   }
 }
 
+/// y of the two-right-hand-side solves: the equality system with the
+/// active rows (x* = lo) pinned at 0, by a plain elimination.
+std::vector<double> PinnedSolve(const Problem& p, const std::vector<char>& active,
+                                const std::vector<double>& rhs_b) {
+  const int n = static_cast<int>(p.diag.size());
+  std::vector<double> l(n), d(n), u(n), r(n), y(n, 0.0);
+  for (int i = 1; i + 1 < n; ++i) {
+    l[i] = active[i] ? 0.0 : p.lower[i];
+    u[i] = active[i] ? 0.0 : p.upper[i];
+    d[i] = active[i] ? 1.0 : p.diag[i];
+    r[i] = active[i] ? 0.0 : rhs_b[i];
+  }
+  for (int i = 2; i + 1 < n; ++i) {  // Thomas, top down
+    const double m = l[i] / d[i - 1];
+    d[i] -= m * u[i - 1];
+    r[i] -= m * r[i - 1];
+  }
+  for (int i = n - 2; i >= 1; --i) y[i] = (r[i] - (i + 2 < n ? u[i] * y[i + 1] : 0.0)) / d[i];
+  return y;
+}
+
+TEST(ProjectedTridiagonal, SecondRightHandSideSolvedOnTheFreeRowsOfTheSetFound) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  {
+    const auto active = Pattern("........cccccccccccc..............");
+    const int n = static_cast<int>(active.size());
+    const Problem p = Make(n, active, 3);
+    std::vector<double> rhs_b(n, 0.0);
+    for (int i = 1; i + 1 < n; ++i) rhs_b[i] = u(rng);
+    const auto y_ref = PinnedSolve(p, active, rhs_b);
+    std::vector<double> x(n, 0.0), y(n, 0.0);
+    auto d = p.diag, r = p.rhs, rb = rhs_b;
+    SolveSplitProjected2(p.lower, d, p.upper, r, rb, p.lo, 1, n - 2, 14, x, y);
+    for (int i = 1; i + 1 < n; ++i) {
+      EXPECT_NEAR(x[i], p.x_star[i], 1e-12) << i;
+      EXPECT_NEAR(y[i], y_ref[i], 1e-12) << i;
+    }
+  }
+  {
+    const auto active = Pattern("..cccc.........ccc.......ccccc...c..");
+    const int n = static_cast<int>(active.size());
+    const Problem p = Make(n, active, 4);
+    std::vector<double> rhs_b(n, 0.0);
+    for (int i = 1; i + 1 < n; ++i) rhs_b[i] = u(rng);
+    const auto y_ref = PinnedSolve(p, active, rhs_b);
+    std::vector<double> x(n, 0.0), y(n, 0.0);
+    auto d = p.diag, r = p.rhs, rb = rhs_b;
+    SolveMultiSplitProjected2(p.lower, d, p.upper, r, rb, p.lo, 1, n - 2, {3, 15, 25, 33},
+                              {1, 0, 0, 0, 0}, 4, x, y);
+    for (int i = 1; i + 1 < n; ++i) {
+      EXPECT_NEAR(x[i], p.x_star[i], 1e-12) << i;
+      EXPECT_NEAR(y[i], y_ref[i], 1e-12) << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ringsim::reynolds::detail
