@@ -23,6 +23,16 @@ constexpr double kHi = kLo + kWidth * kIntervals;
 // (no node drops out where it would still show).
 constexpr double kTableCutoffSigma = 12.0;
 
+// The area table: ln(A_e/A) = ln(π²(ζκσ)² F_2(λ)) on [0, 8] in intervals
+// of 1/8 with 8 coefficients (4e-13 from the closed form, its own
+// rounding level; 7 give the same). ln F_2 is analytic near the real axis
+// (≈ −λ²/2 − 3 ln λ + const for large λ), so on short intervals a low
+// degree reaches rounding level; the short Clenshaw chain is the point.
+constexpr double kAreaWidth = 0.125;
+constexpr int kAreaIntervals = 64;
+constexpr int kAreaCoefficients = 8;
+constexpr double kAreaHi = kAreaWidth * kAreaIntervals;
+
 }  // namespace
 
 FaceAsperityLoad::FaceAsperityLoad(const AsperityModel& model, std::vector<double> offsets_m,
@@ -32,6 +42,19 @@ FaceAsperityLoad::FaceAsperityLoad(const AsperityModel& model, std::vector<doubl
   // summed directly; so is a face without contact.
   if (!model.spec().enabled || model.spec().functions != GtFunctions::kExact) return;
   const double sigma = model.sigma_m();
+  {
+    // Tabulated only where the model's clamp to A_e ≤ A cannot act (F_2 is
+    // largest at λ = 0).
+    const auto x = detail::ChebyshevNodes(0.0, kAreaWidth, kAreaIntervals, kAreaCoefficients);
+    std::vector<double> log_a(x.size());
+    bool ok = model.AreaFraction(0.0) < 1.0;
+    for (size_t k = 0; k < x.size() && ok; ++k) {
+      const double a = model.AreaFraction(x[k] * sigma);
+      ok = a > 0.0;
+      log_a[k] = ok ? std::log(a) : 0.0;
+    }
+    if (ok) log_area_ = detail::ChebyshevFit(log_a, kAreaIntervals, kAreaCoefficients);
+  }
   const auto x = detail::ChebyshevNodes(kLo, kWidth, kIntervals, kCoefficients);
   std::vector<double> log_w(x.size()), log_s(x.size());
   for (size_t k = 0; k < x.size(); ++k) {
@@ -72,6 +95,14 @@ void FaceAsperityLoad::Evaluate(double h_min_m, double* load, double* slope) con
   const double t = 2.0 * (lambda - (kLo + i * kWidth)) / kWidth - 1.0;
   *load = std::exp(detail::Clenshaw(log_load_.data() + i * kCoefficients, kCoefficients, t));
   *slope = -std::exp(detail::Clenshaw(log_slope_.data() + i * kCoefficients, kCoefficients, t));
+}
+
+double FaceAsperityLoad::AreaFraction(double h_m) const {
+  const double lambda = h_m / model_.sigma_m();
+  if (!area_tabulated() || !(lambda >= 0.0 && lambda <= kAreaHi)) return model_.AreaFraction(h_m);
+  const int i = std::min(static_cast<int>(lambda / kAreaWidth), kAreaIntervals - 1);
+  const double t = 2.0 * (lambda - i * kAreaWidth) / kAreaWidth - 1.0;
+  return std::exp(detail::Clenshaw(log_area_.data() + i * kAreaCoefficients, kAreaCoefficients, t));
 }
 
 }  // namespace ringsim::contact

@@ -157,12 +157,14 @@ ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
     return (p[i + 1] - p[i - 1]) / (2.0 * dx);
   };
   // Real contact area per node, only where the film is thin enough for it
-  // to matter (as for the asperity load; beyond, A_e/A < 1e-18).
+  // to matter (as for the asperity load; beyond, A_e/A < 1e-18), read from
+  // the face's table of ln(A_e/A) (face_asperity_load.hpp).
   auto& area = ws.area_fraction;
   area.assign(n, 0.0);
   const double h_contact = asp.negligible_contact_film_m();
+  const auto& face_contact = model.face_asperity_load();
   for (int i = 0; i < n; ++i)
-    if (h[i] < h_contact) area[i] = asp.AreaFraction(h[i]);
+    if (h[i] < h_contact) area[i] = face_contact.AreaFraction(h[i]);
   out.friction_viscous_N_per_m = Integrate(n, dx, [&](int i) {
     const double couette = rs.eta_Pa_s[i] * U / h[i] * theta[i];
     const double poiseuille = -0.5 * h[i] * dpdx(i);

@@ -2,6 +2,9 @@
 // (SPEC §5, seed Eq. 22 integrated over a parabolic face).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "ringsim/contact/face_asperity_load.hpp"
@@ -43,6 +46,32 @@ TEST(FaceAsperityLoad, TableReproducesTheNodeSums) {
     EXPECT_EQ(w, 0.0);
     EXPECT_EQ(s, 0.0);
   }
+}
+
+TEST(FaceAsperityLoad, AreaTableMatchesTheExactAreaFraction) {
+  // The friction's A_e/A per node (π²(ζκσ)² F_2 with the exact F_2) to
+  // 1e-12 relative over the tabulated λ ∈ [0, 8]; beyond, the model's own.
+  const AsperityModel model{ContactSpec{}};
+  const double sigma = model.sigma_m();
+  const FaceAsperityLoad face = Face(model, 50);
+  ASSERT_TRUE(face.area_tabulated());
+  double worst = 0.0;
+  for (double lambda = 0.0; lambda <= 8.0; lambda += 0.00731) {
+    const double exact = model.AreaFraction(lambda * sigma);
+    const double table = face.AreaFraction(lambda * sigma);
+    worst = std::max(worst, std::abs(table / exact - 1.0));
+    EXPECT_REL_NEAR(table, exact, 1e-12) << lambda;
+  }
+  std::printf("area table: worst relative error %.2e on [0, 8]\n", worst);
+  EXPECT_EQ(face.AreaFraction(9.0 * sigma), model.AreaFraction(9.0 * sigma));
+  EXPECT_EQ(face.AreaFraction(8.0 * sigma), face.AreaFraction(8.0 * sigma));
+  // Seed polynomials (clamped at their root, a kink) are evaluated.
+  ContactSpec spec;
+  spec.functions = GtFunctions::kSeedPolynomial;
+  const AsperityModel seed(spec);
+  const FaceAsperityLoad seed_face = Face(seed, 50);
+  EXPECT_FALSE(seed_face.area_tabulated());
+  EXPECT_EQ(seed_face.AreaFraction(0.3 * sigma), seed.AreaFraction(0.3 * sigma));
 }
 
 TEST(FaceAsperityLoad, SeedPolynomialsAndNoContactAreSummed) {

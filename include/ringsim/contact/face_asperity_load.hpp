@@ -31,10 +31,19 @@ class FaceAsperityLoad {
   void Sum(double h_min_m, double cutoff_m, double* load_N_per_m, double* slope_N_per_m2) const;
   bool tabulated() const { return !log_load_.empty(); }
 
+  /// Real-to-nominal contact area A_e/A at one node's film h [-], the
+  /// model's AreaFraction: for the exact functions read from a table of
+  /// ln(A_e/A) in λ = h/σ ∈ [0, 8] (relative error ≤ 1e-12, a few times
+  /// cheaper than F_2 itself, which the friction needs at every node of
+  /// every crank step); elsewhere, and for the seed polynomials, evaluated.
+  double AreaFraction(double h_m) const;
+  bool area_tabulated() const { return !log_area_.empty(); }
+
  private:
   AsperityModel model_{ContactSpec{}};
   std::vector<double> offsets_m_, weights_m_;
   std::vector<double> log_load_, log_slope_;  ///< Chebyshev coefficients in λ_m
+  std::vector<double> log_area_;              ///< Chebyshev coefficients of ln(A_e/A) in λ
 };
 
 }  // namespace ringsim::contact
