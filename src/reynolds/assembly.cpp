@@ -67,6 +67,49 @@ void UniformProperties(const lubricant::IsothermalOil& oil, double p_Pa, Reynold
   ws.properties_valid = true;
 }
 
+namespace {
+
+/// The rows of Assemble with its two options fixed at compile time and the
+/// arrays as restrict pointers: no branch and no possible aliasing in the
+/// loop, which the compiler then vectorises.
+template <bool kJacobian, bool kSqueeze>
+void AssembleRows(int n, double inv_dx, double u, double squeeze_factor, const double* __restrict p,
+                  const double* __restrict rho, const double* __restrict dm,
+                  const double* __restrict drho, const double* __restrict k,
+                  const double* __restrict couette, const double* __restrict half_cube,
+                  const double* __restrict h_face, const double* __restrict h_node,
+                  const double* __restrict rho_h_old, double* __restrict lower_out,
+                  double* __restrict diag_out, double* __restrict upper_out,
+                  double* __restrict a_diag_out, double* __restrict rhs_out,
+                  double* __restrict residual_out) {
+  for (int i = 1; i + 1 < n; ++i) {
+    const double km = k[i - 1], kp = k[i];
+    double lower = -km * inv_dx, upper = -kp * inv_dx, diag = (km + kp) * inv_dx;
+    a_diag_out[i] = diag;
+    double b = -(couette[i] - couette[i - 1]);
+    if constexpr (kSqueeze) b -= squeeze_factor * (rho[i] * h_node[i] - rho_h_old[i]);
+    rhs_out[i] = b;
+    residual_out[i] = diag * p[i] + lower * p[i - 1] + upper * p[i + 1] - b;
+    if constexpr (kJacobian) {
+      // d(ρ/η)/dp_j: the face conductances depend on both neighbours, the
+      // Couette fluxes through ρ, the squeeze term through ρ_i — all within
+      // the tridiagonal pattern.
+      const double hm = h_face[i - 1], hp = h_face[i];
+      const double cm = half_cube[i - 1], cp = half_cube[i];  // ½ h³/12
+      const double gm = (p[i] - p[i - 1]) * inv_dx, gp = (p[i] - p[i + 1]) * inv_dx;
+      lower += dm[i - 1] * cm * gm - 0.5 * u * drho[i - 1] * hm;
+      upper += dm[i + 1] * cp * gp + 0.5 * u * drho[i + 1] * hp;
+      diag += dm[i] * (cm * gm + cp * gp) + 0.5 * u * drho[i] * (hp - hm);
+      if constexpr (kSqueeze) diag += squeeze_factor * drho[i] * h_node[i];
+    }
+    lower_out[i] = lower;
+    upper_out[i] = upper;
+    diag_out[i] = diag;
+  }
+}
+
+}  // namespace
+
 void Assemble(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWorkspace& ws, bool jacobian) {
   const int n = g.nodes();
   const double dx = g.dx_m;
@@ -76,38 +119,24 @@ void Assemble(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWorkspace& w
   const double* m = ws.rho_over_eta.data();
   for (int f = 0; f + 1 < n; ++f) {
     const double h = in.h_face_m[f];
-    ws.k_face[f] = 0.5 * (m[f] + m[f + 1]) * (h * h * h / 12.0);
+    const double h3 = h * h * h;
+    ws.k_face[f] = 0.5 * (m[f] + m[f + 1]) * (h3 / 12.0);
     ws.couette_face[f] = u * 0.5 * (rho[f] + rho[f + 1]) * h;
+    ws.half_cube_face[f] = h3 / 24.0;
   }
   const bool squeeze = in.dt_s > 0.0;
   const double squeeze_factor = squeeze ? dx / in.dt_s : 0.0;
-  const double* p = ws.p_Pa.data();
-  const double* dm = ws.d_rho_over_eta_dp.data();
-  const double* drho = ws.drho_dp.data();
-  for (int i = 1; i + 1 < n; ++i) {
-    const double km = ws.k_face[i - 1], kp = ws.k_face[i];
-    double lower = -km * inv_dx, upper = -kp * inv_dx, diag = (km + kp) * inv_dx;
-    ws.a_diag[i] = diag;
-    double b = -(ws.couette_face[i] - ws.couette_face[i - 1]);
-    if (squeeze) b -= squeeze_factor * (rho[i] * in.h_node_m[i] - in.rho_h_old_kg_m2[i]);
-    ws.rhs[i] = b;
-    ws.residual[i] = diag * p[i] + lower * p[i - 1] + upper * p[i + 1] - b;
-    if (jacobian) {
-      // d(ρ/η)/dp_j: the face conductances depend on both neighbours, the
-      // Couette fluxes through ρ, the squeeze term through ρ_i — all within
-      // the tridiagonal pattern.
-      const double hm = in.h_face_m[i - 1], hp = in.h_face_m[i];
-      const double cm = hm * hm * hm / 24.0, cp = hp * hp * hp / 24.0;  // ½ h³/12
-      const double gm = (p[i] - p[i - 1]) * inv_dx, gp = (p[i] - p[i + 1]) * inv_dx;
-      lower += dm[i - 1] * cm * gm - 0.5 * u * drho[i - 1] * hm;
-      upper += dm[i + 1] * cp * gp + 0.5 * u * drho[i + 1] * hp;
-      diag += dm[i] * (cm * gm + cp * gp) + 0.5 * u * drho[i] * (hp - hm);
-      if (squeeze) diag += squeeze_factor * drho[i] * in.h_node_m[i];
-    }
-    ws.lower[i] = lower;
-    ws.upper[i] = upper;
-    ws.diag[i] = diag;
-  }
+  auto rows = [&](auto kernel) {
+    kernel(n, inv_dx, u, squeeze_factor, ws.p_Pa.data(), rho, ws.d_rho_over_eta_dp.data(),
+           ws.drho_dp.data(), ws.k_face.data(), ws.couette_face.data(), ws.half_cube_face.data(),
+           in.h_face_m.data(), in.h_node_m.data(), squeeze ? in.rho_h_old_kg_m2.data() : nullptr,
+           ws.lower.data(), ws.diag.data(), ws.upper.data(), ws.a_diag.data(), ws.rhs.data(),
+           ws.residual.data());
+  };
+  if (jacobian)
+    squeeze ? rows(AssembleRows<true, true>) : rows(AssembleRows<true, false>);
+  else
+    squeeze ? rows(AssembleRows<false, true>) : rows(AssembleRows<false, false>);
 }
 
 }  // namespace ringsim::reynolds::detail

@@ -305,6 +305,7 @@ void Reynolds1DWorkspace::Resize(int nodes) {
   dp_dh_valid = false;
   k_face.assign(nodes - 1, 0.0);
   couette_face.assign(nodes - 1, 0.0);
+  half_cube_face.assign(nodes - 1, 0.0);
   cavitated.assign(nodes, 0);
   splits.assign(nodes, 0);
   split_free_left.assign(nodes, 0);

@@ -52,6 +52,7 @@ struct Reynolds1DWorkspace {
   // Assembly (the last one, unmodified by the solve) and solver scratch.
   std::vector<double> k_face;        ///< conductance ρh³/(12η) at the faces [kg/(Pa·s)]
   std::vector<double> couette_face;  ///< Couette mass flux u ρ h at the faces [kg/(m·s)]
+  std::vector<double> half_cube_face;  ///< h³/24 at the faces (the Jacobian's ½ h³/12) [m³]
   std::vector<double> drho_dp, dlneta_dp;  ///< pressure derivatives at the nodes
   std::vector<double> rho_over_eta, d_rho_over_eta_dp;  ///< ρ/η and d(ρ/η)/dp at the nodes
   /// Node properties are kept between iterations and solves: they are valid
