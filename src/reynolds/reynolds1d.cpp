@@ -32,6 +32,57 @@ double RelativeChange(const std::vector<double>& p, const std::vector<double>& p
   return num / std::max(den, 1.0 * (n - 2));
 }
 
+/// The natural residual r_i = min(p_i − p_cav, F_i/A_ii) [Pa] of the
+/// current iterate (zero at a solution) against the tolerance, and the
+/// active-set rule for the next set: node i is cavitated when
+/// F_i > A_ii (p_i − p_cav) (degenerate nodes, p = p_cav and F = 0, may flip
+/// in roundoff without harm).
+struct ResidualTest {
+  int active = 0;        ///< interior nodes the rule marks cavitated
+  double scale = 0.0;    ///< pressure scale of the tolerance [Pa]
+  double gap_sum = 0.0;  ///< Σ|p − p_cav|, Eq. 20's denominator [Pa]
+  bool finite = true;    ///< no NaN or infinity in p or F
+  bool within = false;   ///< max|r_i| ≤ tolerance × scale
+};
+
+/// `scale0`: the floor of the pressure scale, which grows to max|p − p_cav|.
+/// A_ii > 0, so |r_i| ≤ T ⇔ |min(A_ii (p_i − p_cav), F_i)| ≤ T A_ii: the
+/// test needs no division, and stops at the first node that fails it.
+ResidualTest TestResidual(Reynolds1DWorkspace& ws, int n, double p_cav, double scale0,
+                          double tolerance) {
+  ResidualTest t;
+  t.scale = scale0;
+  double probe = 0.0;  // stays 0 unless a NaN or infinity passes through
+  for (int i = 1; i + 1 < n; ++i) {
+    const double gap = ws.p_Pa[i] - p_cav;
+    const double F = ws.residual[i];
+    probe += 0.0 * gap + 0.0 * F;
+    t.scale = std::max(t.scale, std::abs(gap));
+    t.gap_sum += std::abs(gap);
+    ws.cavitated[i] = F > ws.a_diag[i] * gap ? 1 : 0;
+    t.active += ws.cavitated[i];
+  }
+  t.finite = probe == 0.0;
+  if (!t.finite) return t;
+  const double limit = tolerance * t.scale;
+  t.within = true;
+  for (int i = 1; i + 1 < n && t.within; ++i) {
+    const double a = ws.a_diag[i];
+    t.within = std::abs(std::min(a * (ws.p_Pa[i] - p_cav), ws.residual[i])) <= limit * a;
+  }
+  return t;
+}
+
+/// p += δ (ws.scratch) on the interior; returns Σ|δ|, Eq. 20's numerator.
+double ApplyStep(Reynolds1DWorkspace& ws, int n) {
+  double sum = 0.0;
+  for (int i = 1; i + 1 < n; ++i) {
+    ws.p_Pa[i] += ws.scratch[i];
+    sum += std::abs(ws.scratch[i]);
+  }
+  return sum;
+}
+
 void InitialGuess(const Reynolds1DInput& in, double p_cav, Reynolds1DWorkspace& ws) {
   const int n = static_cast<int>(ws.p_Pa.size());
   for (int i = 0; i < n; ++i) {
@@ -133,7 +184,8 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
   UpdateThinning(oil, in, ws);
   detail::BeginProperties(oil, iso, ws);
   Reynolds1DSummary s;
-  bool have_previous = false;  // p_prev holds the previous iterate
+  bool have_previous = false;  // a step has been taken
+  double step_sum = 0.0;       // Σ|δ| of the last step
   // From a cold start the cavitated set's edge can move one node per side
   // per iteration, so the limit grows with the grid; warm starts need 1–3.
   const int limit = std::max(opt.max_iterations, n);
@@ -159,29 +211,20 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
         ws.residual[i] = ws.diag[i] * ws.p_Pa[i] + ws.lower[i] * ws.p_Pa[i - 1] +
                          ws.upper[i] * ws.p_Pa[i + 1] - ws.rhs[i];
     }
-    // The natural residual r_i = min(p_i − p_cav, F_i/A_ii) [Pa] is zero at
-    // a solution and decides convergence; the active-set rule decides the
-    // next set (degenerate nodes, p = p_cav and F = 0, may flip in roundoff
-    // without harm).
-    // Pressure scale of the tolerance: the film's gauge range, floored at 1 %
-    // of the absolute level so that roundoff of absolute pressures (~1e5 Pa)
+    // Convergence on the natural residual (TestResidual). Pressure scale
+    // of the tolerance: the film's gauge range, floored at 1 % of the
+    // absolute level so that roundoff of absolute pressures (~1e5 Pa)
     // cannot stall the test.
-    double r_max = 0.0;
-    double scale = std::max({std::abs(in.p_combustion_Pa - in.p_crankcase_Pa),
-                             1e-2 * std::max({p_cav, in.p_combustion_Pa, in.p_crankcase_Pa}), 1.0});
-    int active = 0;
-    for (int i = 1; i + 1 < n; ++i) {
-      const double gap = ws.p_Pa[i] - p_cav;
-      const double F = ws.residual[i];
-      r_max = std::max(r_max, std::abs(std::min(gap, F / ws.a_diag[i])));
-      scale = std::max(scale, std::abs(gap));
-      ws.cavitated[i] = F > ws.a_diag[i] * gap ? 1 : 0;
-      active += ws.cavitated[i];
-    }
-    s.change = have_previous ? RelativeChange(ws.p_Pa, ws.p_prev, p_cav) : 1.0;
+    const double scale0 = std::max({std::abs(in.p_combustion_Pa - in.p_crankcase_Pa),
+                                    1e-2 * std::max({p_cav, in.p_combustion_Pa, in.p_crankcase_Pa}), 1.0});
+    const ResidualTest test = TestResidual(ws, n, p_cav, scale0, std::max(opt.tolerance, 1e-11));
+    const int active = test.active;
+    const double scale = test.scale;
+    // Eq. 20 for the report: the last step against the new pressures.
+    s.change = have_previous ? step_sum / std::max(test.gap_sum, 1.0 * (n - 2)) : 1.0;
     s.active_nodes = active;
     s.iterations = it;
-    if (have_previous && r_max <= std::max(opt.tolerance, 1e-11) * scale) {
+    if (have_previous && test.within) {
       // Report the set of the converged solution, not the roundoff flips.
       s.active_nodes = 0;
       for (int i = 1; i + 1 < n; ++i) {
@@ -192,7 +235,6 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
       return s;
     }
     // Newton step δ. Dirichlet edges: δ = 0.
-    ws.p_prev = ws.p_Pa;
     have_previous = true;
     int blocks = projected_steps ? FindSplits(ws, n, p_cav) : 0;
     if (projected_steps && active == 0) {
@@ -204,7 +246,7 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
       // negative region needs a few more assemblies).
       int lowest = UnconstrainedStep(ws, n, p_cav);
       if (lowest < 0) {
-        for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.scratch[i];
+        step_sum = ApplyStep(ws, n);
         s.iterations = it + 1;
         continue;
       }
@@ -225,7 +267,7 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
       ws.t_lower[1] = 0.0;
       ws.t_upper[n - 2] = 0.0;
       SolveProjectedStep(ws, n, blocks);
-      for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.scratch[i];
+      step_sum = ApplyStep(ws, n);
       s.iterations = it + 1;
       continue;
     }
@@ -245,7 +287,7 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
     ws.t_lower[1] = 0.0;
     ws.t_upper[n - 2] = 0.0;
     detail::SolveTridiagonal(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, 1, n - 2, ws.scratch);
-    for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.scratch[i];
+    step_sum = ApplyStep(ws, n);
     s.iterations = it + 1;
   }
   s.converged = false;
@@ -454,16 +496,9 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
     Assemble(g, in, ws, /*jacobian=*/nonlinear);
     ++r.evaluations;
     // Natural residual and the active-set rule, as SolveActiveSet.
-    double r_max = 0.0, scale = p_scale0;
-    int active = 0;
-    for (int i = 1; i + 1 < n; ++i) {
-      const double gap = ws.p_Pa[i] - p_cav;
-      const double F = ws.residual[i];
-      r_max = std::max(r_max, std::abs(std::min(gap, F / ws.a_diag[i])));
-      scale = std::max(scale, std::abs(gap));
-      ws.cavitated[i] = F > ws.a_diag[i] * gap ? 1 : 0;
-      active += ws.cavitated[i];
-    }
+    const ResidualTest test = TestResidual(ws, n, p_cav, p_scale0, std::max(opt.tolerance, 1e-11));
+    const int active = test.active;
+    const double scale = test.scale;
     double film = 0.5 * (ws.p_Pa[0] + ws.p_Pa[n - 1]);
     for (int i = 1; i + 1 < n; ++i) film += ws.p_Pa[i];
     film *= dx;
@@ -476,8 +511,8 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
     r.relative_residual = std::abs(residual) / applied;
     r.reynolds.iterations = it;
     r.reynolds.active_nodes = active;
-    if (!std::isfinite(r_max) || !std::isfinite(residual)) break;
-    if (r_max <= std::max(opt.tolerance, 1e-11) * scale && r.relative_residual <= bal.load_tolerance) {
+    if (!test.finite || !std::isfinite(residual)) break;
+    if (test.within && r.relative_residual <= bal.load_tolerance) {
       r.reynolds.active_nodes = 0;
       for (int i = 1; i + 1 < n; ++i) {
         ws.cavitated[i] = ws.p_Pa[i] - p_cav <= 1e-9 * scale ? 1 : 0;
