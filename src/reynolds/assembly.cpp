@@ -54,15 +54,16 @@ void UniformProperties(const lubricant::IsothermalOil& oil, double p_Pa, Reynold
   double mu1, dlneta, rho, drho;
   oil.Viscosity(p_Pa, &mu1, &dlneta);
   oil.Density(p_Pa, &rho, &drho);
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n; ++i) {  // as UpdateProperties at p_Pa, bit for bit
+    ws.p_properties_Pa[i] = p_Pa;
     const double eta = mu1 * ws.thinning[i];
-    ws.p_properties_Pa[i] = NAN;  // matches no pressure: evaluated next time
+    const double inv_eta = 1.0 / eta;
     ws.eta_Pa_s[i] = eta;
     ws.dlneta_dp[i] = dlneta;
     ws.rho_kg_m3[i] = rho;
     ws.drho_dp[i] = drho;
-    ws.rho_over_eta[i] = rho / eta;
-    ws.d_rho_over_eta_dp[i] = (drho - rho * dlneta) / eta;
+    ws.rho_over_eta[i] = rho * inv_eta;
+    ws.d_rho_over_eta_dp[i] = (drho - rho * dlneta) * inv_eta;
   }
   ws.properties_valid = true;
 }

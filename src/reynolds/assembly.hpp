@@ -27,8 +27,8 @@ void BeginProperties(const lubricant::Lubricant& oil, const lubricant::Isotherma
 void UpdateProperties(const lubricant::IsothermalOil& oil, Reynolds1DWorkspace& ws);
 
 /// The same properties at every node, those of the oil at p_Pa (a cold
-/// start's first iteration). Marks every node for evaluation by the next
-/// UpdateProperties.
+/// start's first iteration), recorded as evaluated at p_Pa: UpdateProperties
+/// then evaluates only the nodes whose pressure differs from it.
 void UniformProperties(const lubricant::IsothermalOil& oil, double p_Pa, Reynolds1DWorkspace& ws);
 
 /// Finite-volume rows of F(p) = A p − b for the interior nodes: the negated

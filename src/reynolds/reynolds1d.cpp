@@ -74,11 +74,15 @@ ResidualTest TestResidual(Reynolds1DWorkspace& ws, int n, double p_cav, double s
 }
 
 /// p += δ (ws.scratch) on the interior; returns Σ|δ|, Eq. 20's numerator.
-double ApplyStep(Reynolds1DWorkspace& ws, int n) {
+/// After a direct step (`projected`), a node the step put on its bound
+/// δ = p_cav − p is set to p_cav itself, which p + (p_cav − p) can miss by
+/// an ulp: the node properties evaluated at p_cav then stay valid there.
+double ApplyStep(Reynolds1DWorkspace& ws, int n, bool projected, double p_cav) {
   double sum = 0.0;
   for (int i = 1; i + 1 < n; ++i) {
-    ws.p_Pa[i] += ws.scratch[i];
-    sum += std::abs(ws.scratch[i]);
+    const double d = ws.scratch[i];
+    ws.p_Pa[i] = projected && d == ws.t_bound[i] ? p_cav : ws.p_Pa[i] + d;
+    sum += std::abs(d);
   }
   return sum;
 }
@@ -200,9 +204,10 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
       // From the linear guess the first step only has to find the
       // cavitated zone; the guess's pressures (between the edge values) are
       // nowhere near the film's, so ρ and η per node would be no better
-      // than the oil at the mean edge pressure, evaluated once.
+      // than the oil at p_cav, evaluated once — and valid as they stand at
+      // the nodes that step leaves cavitated.
       if (it == 0 && cold && nonlinear)
-        detail::UniformProperties(iso, std::max(p_cav, 0.5 * (in.p_combustion_Pa + in.p_crankcase_Pa)), ws);
+        detail::UniformProperties(iso, p_cav, ws);
       else
         UpdateProperties(iso, ws);
       Assemble(g, in, ws, /*jacobian=*/nonlinear);
@@ -246,7 +251,7 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
       // negative region needs a few more assemblies).
       int lowest = UnconstrainedStep(ws, n, p_cav);
       if (lowest < 0) {
-        step_sum = ApplyStep(ws, n);
+        step_sum = ApplyStep(ws, n, false, p_cav);
         s.iterations = it + 1;
         continue;
       }
@@ -267,7 +272,7 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
       ws.t_lower[1] = 0.0;
       ws.t_upper[n - 2] = 0.0;
       SolveProjectedStep(ws, n, blocks);
-      step_sum = ApplyStep(ws, n);
+      step_sum = ApplyStep(ws, n, true, p_cav);
       s.iterations = it + 1;
       continue;
     }
@@ -287,7 +292,7 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
     ws.t_lower[1] = 0.0;
     ws.t_upper[n - 2] = 0.0;
     detail::SolveTridiagonal(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, 1, n - 2, ws.scratch);
-    step_sum = ApplyStep(ws, n);
+    step_sum = ApplyStep(ws, n, false, p_cav);
     s.iterations = it + 1;
   }
   s.converged = false;
