@@ -55,6 +55,10 @@ class StepHistory {
     for (auto& p : p_) p.assign(nodes, 0.0);
   }
   void Push(double h_min_m, const std::vector<double>& p_Pa) {
+    if (p_Pa.size() != p_[0].size()) {  // no 1D film solved: nothing to extrapolate
+      count_ = 0;
+      return;
+    }
     std::rotate(p_.rbegin(), p_.rbegin() + 1, p_.rend());  // oldest becomes newest, no allocation
     std::copy(p_Pa.begin(), p_Pa.end(), p_[0].begin());
     h_ = {h_min_m, h_[0], h_[1]};
@@ -65,7 +69,7 @@ class StepHistory {
   /// enough history or the extrapolation leaves [h/2, 2h] of the last step
   /// (then the caller keeps its usual guess).
   double Extrapolate(double p_cav_Pa, std::vector<double>& p_Pa) const {
-    if (count_ < 2) return 0.0;
+    if (count_ < 2 || p_Pa.size() != p_[0].size()) return 0.0;
     // Lagrange weights at step k+1 from steps k, k−1(, k−2).
     const bool quadratic = count_ == 3;
     const double w0 = quadratic ? 3.0 : 2.0, w1 = quadratic ? -3.0 : -1.0, w2 = quadratic ? 1.0 : 0.0;
