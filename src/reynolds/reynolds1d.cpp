@@ -89,8 +89,9 @@ double ApplyStep(Reynolds1DWorkspace& ws, int n, bool projected, double p_cav) {
 
 void InitialGuess(const Reynolds1DInput& in, double p_cav, Reynolds1DWorkspace& ws) {
   const int n = static_cast<int>(ws.p_Pa.size());
+  const double inv_span = 1.0 / (n - 1);
   for (int i = 0; i < n; ++i) {
-    const double s = static_cast<double>(i) / (n - 1);
+    const double s = i * inv_span;
     ws.p_Pa[i] = std::max(p_cav, (1.0 - s) * in.p_combustion_Pa + s * in.p_crankcase_Pa);
   }
 }
@@ -161,6 +162,34 @@ int UnconstrainedStep(Reynolds1DWorkspace& ws, int n, double p_cav) {
   return lowest;
 }
 
+/// UnconstrainedStep for the matrix A of the last assembly (no Newton
+/// terms): with face fluxes g_f = k_f (p_{f+1} − p_f)/dx, row i reads
+/// g_{i−1} − g_i = b_i, so g_f = g_0 − Σ_{i≤f} b_i, and the edge pressures
+/// fix g_0 through p_{n−1} − p_0 = Σ_f g_f dx/k_f. Prefix sums instead of a
+/// Thomas solve, whose chain of divisions is the latency of a cold start's
+/// first step.
+int UnconstrainedPicardStep(const Grid1D& g, Reynolds1DWorkspace& ws, int n, double p_cav) {
+  const double dx = g.dx_m;
+  double resistance = 0.0, weighted = 0.0, cumulative = 0.0;  // Σ dx/k, Σ B_f dx/k, B_f
+  for (int f = 0; f + 1 < n; ++f) {
+    if (f > 0) cumulative += ws.rhs[f];
+    const double r = dx / ws.k_face[f];
+    ws.t_bound[f] = r;  // scratch: dx/k_f
+    resistance += r;
+    weighted += cumulative * r;
+  }
+  const double g0 = (ws.p_Pa[n - 1] - ws.p_Pa[0] + weighted) / resistance;
+  int lowest = -1;
+  double gap = 0.0, p = ws.p_Pa[0], flux = g0;
+  for (int i = 1; i + 1 < n; ++i) {
+    p += flux * ws.t_bound[i - 1];
+    flux -= ws.rhs[i];
+    ws.scratch[i] = p - ws.p_Pa[i];
+    if (p - p_cav < gap) gap = p - p_cav, lowest = i;
+  }
+  return lowest;
+}
+
 /// The direct step on rows [1, n−2] with the splits of FindSplits: one
 /// block by the interleaved two-sided solve, several segment by segment.
 void SolveProjectedStep(Reynolds1DWorkspace& ws, int n, int blocks) {
@@ -189,6 +218,7 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
   detail::BeginProperties(oil, iso, ws);
   Reynolds1DSummary s;
   bool have_previous = false;  // a step has been taken
+  bool picard = !nonlinear;    // lower/diag/upper hold A itself (no Newton terms)
   double step_sum = 0.0;       // Σ|δ| of the last step
   // From a cold start the cavitated set's edge can move one node per side
   // per iteration, so the limit grows with the grid; warm starts need 1–3.
@@ -206,11 +236,15 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
       // nowhere near the film's, so ρ and η per node would be no better
       // than the oil at p_cav, evaluated once — and valid as they stand at
       // the nodes that step leaves cavitated.
-      if (it == 0 && cold && nonlinear)
+      // With uniform properties the Newton terms would only carry the
+      // guess's gradients: the first step is a Picard one, on A itself.
+      const bool uniform = it == 0 && cold && nonlinear;
+      if (uniform)
         detail::UniformProperties(iso, p_cav, ws);
       else
         UpdateProperties(iso, ws);
-      Assemble(g, in, ws, /*jacobian=*/nonlinear);
+      picard = uniform || !nonlinear;
+      Assemble(g, in, ws, /*jacobian=*/!picard);
     } else {
       for (int i = 1; i + 1 < n; ++i)
         ws.residual[i] = ws.diag[i] * ws.p_Pa[i] + ws.lower[i] * ws.p_Pa[i - 1] +
@@ -249,7 +283,7 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
       // one block for the direct step, which then finds the whole zone at
       // once (an active-set iteration from the unconstrained step's
       // negative region needs a few more assemblies).
-      int lowest = UnconstrainedStep(ws, n, p_cav);
+      const int lowest = picard ? UnconstrainedPicardStep(g, ws, n, p_cav) : UnconstrainedStep(ws, n, p_cav);
       if (lowest < 0) {
         step_sum = ApplyStep(ws, n, false, p_cav);
         s.iterations = it + 1;
