@@ -196,12 +196,14 @@ ConjunctionOutputs EvaluateSliceOutputs(const ConjunctionModel& model, const Con
     return (p[i + 1] - p[i - 1]) / (2.0 * dx);
   };
   // Real contact area per node, only where the film is thin enough for it
-  // to matter (as for the asperity load; beyond, A_e/A < 1e-18).
+  // to matter (as for the asperity load; beyond, A_e/A < 1e-18), read from
+  // the face's table of ln(A_e/A) (face_asperity_load.hpp).
   auto& area = ws.area_fraction;
   area.assign(n, 0.0);
   const double h_contact = asp.negligible_contact_film_m();
+  const auto& face_contact = model.face_asperity_load();
   for (int i = 0; i < n; ++i)
-    if (h[i] < h_contact) area[i] = asp.AreaFraction(h[i]);
+    if (h[i] < h_contact) area[i] = face_contact.AreaFraction(h[i]);
   out.friction_viscous_N_per_m = Integrate(n, dx, [&](int i) {
     const double couette = rs.eta_Pa_s[i] * U / h[i] * theta[i];
     const double poiseuille = -0.5 * h[i] * dpdx(i);
@@ -212,13 +214,19 @@ ConjunctionOutputs EvaluateSliceOutputs(const ConjunctionModel& model, const Con
   // the kinematics at exactly 0° and 180°) counts as rest.
   constexpr double kRestSpeed_m_s = 1e-9;
   const double sign = U > kRestSpeed_m_s ? 1.0 : (U < -kRestSpeed_m_s ? -1.0 : 0.0);
+  // ∫ τ0 A_e/A dx from the areas above; ∫ ς W_a/A dx is ς times the face's
+  // asperity load at h_m, tabulated (face_asperity_load.hpp) — summing the
+  // pressure node by node here cost as much as a film evaluation. h_m is
+  // the film at the lowest node of the profile (s = 0 there).
+  const int i_min = static_cast<int>(std::min_element(h.begin(), h.end()) - h.begin());
+  double asperity_load, asperity_slope;
+  model.face_asperity_load().Evaluate(h[i_min], &asperity_load, &asperity_slope);
+  const double tau0 = asp.spec().enabled ? asp.spec().eyring_stress_Pa : 0.0;
   out.friction_boundary_N_per_m =
-      sign * Integrate(n, dx, [&](int i) {
-        return h[i] < h_contact ? asp.BoundaryShear_Pa(h[i], area[i]) : 0.0;
-      });
+      sign * (tau0 * Integrate(n, dx, [&](int i) { return area[i]; }) +
+              asp.spec().boundary_shear_coefficient * asperity_load);
 
   // Oil flow through the conjunction, at the face next to the minimum film.
-  const int i_min = static_cast<int>(std::min_element(h.begin(), h.end()) - h.begin());
   const int face = std::min(i_min, n - 2);
   out.mass_flow_kg_per_m_s = reynolds::FaceMassFlux(g, rs, face);
   out.viscosity_at_min_film_Pa_s = rs.eta_Pa_s[i_min];

@@ -32,35 +32,173 @@ double RelativeChange(const std::vector<double>& p, const std::vector<double>& p
   return num / std::max(den, 1.0 * (n - 2));
 }
 
+/// The natural residual r_i = min(p_i − p_cav, F_i/A_ii) [Pa] of the
+/// current iterate (zero at a solution) against the tolerance, and the
+/// active-set rule for the next set: node i is cavitated when
+/// F_i > A_ii (p_i − p_cav) (degenerate nodes, p = p_cav and F = 0, may flip
+/// in roundoff without harm).
+struct ResidualTest {
+  int active = 0;        ///< interior nodes the rule marks cavitated
+  double scale = 0.0;    ///< pressure scale of the tolerance [Pa]
+  double gap_sum = 0.0;  ///< Σ|p − p_cav|, Eq. 20's denominator [Pa]
+  bool finite = true;    ///< no NaN or infinity in p or F
+  bool within = false;   ///< max|r_i| ≤ tolerance × scale
+};
+
+/// `scale0`: the floor of the pressure scale, which grows to max|p − p_cav|.
+/// A_ii > 0, so |r_i| ≤ T ⇔ |min(A_ii (p_i − p_cav), F_i)| ≤ T A_ii: the
+/// test needs no division, and stops at the first node that fails it.
+ResidualTest TestResidual(Reynolds1DWorkspace& ws, int n, double p_cav, double scale0,
+                          double tolerance) {
+  ResidualTest t;
+  t.scale = scale0;
+  double probe = 0.0;  // stays 0 unless a NaN or infinity passes through
+  for (int i = 1; i + 1 < n; ++i) {
+    const double gap = ws.p_Pa[i] - p_cav;
+    const double F = ws.residual[i];
+    probe += 0.0 * gap + 0.0 * F;
+    t.scale = std::max(t.scale, std::abs(gap));
+    t.gap_sum += std::abs(gap);
+    ws.cavitated[i] = F > ws.a_diag[i] * gap ? 1 : 0;
+    t.active += ws.cavitated[i];
+  }
+  t.finite = probe == 0.0;
+  if (!t.finite) return t;
+  const double limit = tolerance * t.scale;
+  t.within = true;
+  for (int i = 1; i + 1 < n && t.within; ++i) {
+    const double a = ws.a_diag[i];
+    t.within = std::abs(std::min(a * (ws.p_Pa[i] - p_cav), ws.residual[i])) <= limit * a;
+  }
+  return t;
+}
+
+/// p += δ (ws.scratch) on the interior; returns Σ|δ|, Eq. 20's numerator.
+/// After a direct step (`projected`), a node the step put on its bound
+/// δ = p_cav − p is set to p_cav itself, which p + (p_cav − p) can miss by
+/// an ulp: the node properties evaluated at p_cav then stay valid there.
+double ApplyStep(Reynolds1DWorkspace& ws, int n, bool projected, double p_cav) {
+  double sum = 0.0;
+  for (int i = 1; i + 1 < n; ++i) {
+    const double d = ws.scratch[i];
+    ws.p_Pa[i] = projected && d == ws.t_bound[i] ? p_cav : ws.p_Pa[i] + d;
+    sum += std::abs(d);
+  }
+  return sum;
+}
+
 void InitialGuess(const Reynolds1DInput& in, double p_cav, Reynolds1DWorkspace& ws) {
   const int n = static_cast<int>(ws.p_Pa.size());
+  const double inv_span = 1.0 / (n - 1);
   for (int i = 0; i < n; ++i) {
-    const double s = static_cast<double>(i) / (n - 1);
+    const double s = i * inv_span;
     ws.p_Pa[i] = std::max(p_cav, (1.0 - s) * in.p_combustion_Pa + s * in.p_crankcase_Pa);
   }
 }
 
-/// The split node of a direct complementarity step (projected_tridiagonal.hpp):
-/// when the cavitated set of the current iterate is one block, its most
-/// strongly cavitated node (largest F_i/A_ii − (p_i − p_cav)), which is
-/// the most likely to stay cavitated; −1 when the set is empty or not one
-/// block (then the active-set step is used).
-int SplitNode(const Reynolds1DWorkspace& ws, int n, double p_cav) {
-  int first = -1, last = -1;
+/// The split nodes of a direct complementarity step (projected_tridiagonal.hpp)
+/// for the cavitated set of the current iterate, one per block, into
+/// ws.splits; returns the number of blocks (0: the set is empty). A block's
+/// split is its most strongly cavitated node (largest F_i/A_ii − (p_i − p_cav)),
+/// the most likely to stay cavitated — except after a block with cavitated
+/// nodes right of its split, where the next block's first node is taken so
+/// that the segment between them has active nodes on one side only (the
+/// segments are one-sided problems; ws.split_free_left says which way).
+int FindSplits(Reynolds1DWorkspace& ws, int n, double p_cav) {
+  int blocks = 0;
+  bool active_right_of_split = false;  // of the previous block
   for (int i = 1; i + 1 < n; ++i) {
     if (!ws.cavitated[i]) continue;
-    if (first < 0) first = i;
-    else if (last != i - 1) return -1;  // a second block
-    last = i;
+    const int first = i;
+    while (i + 2 < n && ws.cavitated[i + 1]) ++i;
+    const int last = i;
+    int split = first;
+    if (blocks > 0 && active_right_of_split) {
+      ws.split_free_left[blocks] = 0;  // segment: cavitated, then free toward this block
+    } else {
+      double depth = -INFINITY;
+      for (int k = first; k <= last; ++k) {
+        const double d = ws.residual[k] / ws.a_diag[k] - (ws.p_Pa[k] - p_cav);
+        if (d > depth) depth = d, split = k;
+      }
+      if (blocks > 0) ws.split_free_left[blocks] = 1;  // free, then cavitated toward the split
+    }
+    ws.splits[blocks++] = split;
+    active_right_of_split = split < last;
   }
-  if (first < 0) return -1;
-  int best = first;
-  double depth = -INFINITY;
-  for (int i = first; i <= last; ++i) {
-    const double d = ws.residual[i] / ws.a_diag[i] - (ws.p_Pa[i] - p_cav);
-    if (d > depth) depth = d, best = i;
+  return blocks;
+}
+
+/// SolveProjectedStep with the second right-hand side ws.b_rhs, whose
+/// solution for the active set found goes into ws.dp_dh.
+void SolveProjectedStep2(Reynolds1DWorkspace& ws, int n, int blocks) {
+  if (blocks == 1)
+    detail::SolveSplitProjected2(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.b_rhs, ws.t_bound, 1,
+                                 n - 2, ws.splits[0], ws.scratch, ws.dp_dh);
+  else
+    detail::SolveMultiSplitProjected2(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.b_rhs, ws.t_bound,
+                                      1, n - 2, ws.splits, ws.split_free_left, blocks, ws.scratch,
+                                      ws.dp_dh);
+}
+
+/// The Newton step J δ = −F on all interior rows into ws.scratch; returns
+/// the node where p + δ is lowest if that is below p_cav, else −1.
+int UnconstrainedStep(Reynolds1DWorkspace& ws, int n, double p_cav) {
+  for (int i = 1; i + 1 < n; ++i) {
+    ws.t_lower[i] = ws.lower[i];
+    ws.t_upper[i] = ws.upper[i];
+    ws.t_diag[i] = ws.diag[i];
+    ws.t_rhs[i] = -ws.residual[i];
   }
-  return best;
+  ws.t_lower[1] = 0.0;
+  ws.t_upper[n - 2] = 0.0;
+  detail::SolveTridiagonal(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, 1, n - 2, ws.scratch);
+  int lowest = -1;
+  double gap = 0.0;
+  for (int i = 1; i + 1 < n; ++i) {
+    const double g = ws.p_Pa[i] + ws.scratch[i] - p_cav;
+    if (g < gap) gap = g, lowest = i;
+  }
+  return lowest;
+}
+
+/// UnconstrainedStep for the matrix A of the last assembly (no Newton
+/// terms): with face fluxes g_f = k_f (p_{f+1} − p_f)/dx, row i reads
+/// g_{i−1} − g_i = b_i, so g_f = g_0 − Σ_{i≤f} b_i, and the edge pressures
+/// fix g_0 through p_{n−1} − p_0 = Σ_f g_f dx/k_f. Prefix sums instead of a
+/// Thomas solve, whose chain of divisions is the latency of a cold start's
+/// first step.
+int UnconstrainedPicardStep(const Grid1D& g, Reynolds1DWorkspace& ws, int n, double p_cav) {
+  const double dx = g.dx_m;
+  double resistance = 0.0, weighted = 0.0, cumulative = 0.0;  // Σ dx/k, Σ B_f dx/k, B_f
+  for (int f = 0; f + 1 < n; ++f) {
+    if (f > 0) cumulative += ws.rhs[f];
+    const double r = dx / ws.k_face[f];
+    ws.t_bound[f] = r;  // scratch: dx/k_f
+    resistance += r;
+    weighted += cumulative * r;
+  }
+  const double g0 = (ws.p_Pa[n - 1] - ws.p_Pa[0] + weighted) / resistance;
+  int lowest = -1;
+  double gap = 0.0, p = ws.p_Pa[0], flux = g0;
+  for (int i = 1; i + 1 < n; ++i) {
+    p += flux * ws.t_bound[i - 1];
+    flux -= ws.rhs[i];
+    ws.scratch[i] = p - ws.p_Pa[i];
+    if (p - p_cav < gap) gap = p - p_cav, lowest = i;
+  }
+  return lowest;
+}
+
+/// The direct step on rows [1, n−2] with the splits of FindSplits: one
+/// block by the interleaved two-sided solve, several segment by segment.
+void SolveProjectedStep(Reynolds1DWorkspace& ws, int n, int blocks) {
+  if (blocks == 1)
+    detail::SolveSplitProjected(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.t_bound, 1, n - 2,
+                                ws.splits[0], ws.scratch);
+  else
+    detail::SolveMultiSplitProjected(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.t_bound, 1, n - 2,
+                                     ws.splits, ws.split_free_left, blocks, ws.scratch);
 }
 
 /// Semismooth Newton / primal–dual active-set method (Hintermüller, Ito &
@@ -71,7 +209,7 @@ int SplitNode(const Reynolds1DWorkspace& ws, int n, double p_cav) {
 /// Jacobian stays tridiagonal), so both converge in the same loop.
 Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oil,
                                  const ReynoldsOptions& opt, const Reynolds1DInput& in,
-                                 Reynolds1DWorkspace& ws) {
+                                 bool cold, Reynolds1DWorkspace& ws) {
   const int n = g.nodes();
   const double p_cav = opt.cavitation_pressure_Pa;
   const bool nonlinear = PressureDependent(oil);
@@ -79,7 +217,9 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
   UpdateThinning(oil, in, ws);
   detail::BeginProperties(oil, iso, ws);
   Reynolds1DSummary s;
-  bool have_previous = false;  // p_prev holds the previous iterate
+  bool have_previous = false;  // a step has been taken
+  bool picard = !nonlinear;    // lower/diag/upper hold A itself (no Newton terms)
+  double step_sum = 0.0;       // Σ|δ| of the last step
   // From a cold start the cavitated set's edge can move one node per side
   // per iteration, so the limit grows with the grid; warm starts need 1–3.
   const int limit = std::max(opt.max_iterations, n);
@@ -91,36 +231,39 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
   for (int it = 0; it < limit; ++it) {
     const bool projected_steps = it < kProjectedIterations;
     if (it == 0 || nonlinear) {
-      UpdateProperties(iso, ws);
-      Assemble(g, in, ws, /*jacobian=*/nonlinear);
+      // From the linear guess the first step only has to find the
+      // cavitated zone; the guess's pressures (between the edge values) are
+      // nowhere near the film's, so ρ and η per node would be no better
+      // than the oil at p_cav, evaluated once — and valid as they stand at
+      // the nodes that step leaves cavitated.
+      // With uniform properties the Newton terms would only carry the
+      // guess's gradients: the first step is a Picard one, on A itself.
+      const bool uniform = it == 0 && cold && nonlinear;
+      if (uniform)
+        detail::UniformProperties(iso, p_cav, ws);
+      else
+        UpdateProperties(iso, ws);
+      picard = uniform || !nonlinear;
+      Assemble(g, in, ws, /*jacobian=*/!picard);
     } else {
       for (int i = 1; i + 1 < n; ++i)
         ws.residual[i] = ws.diag[i] * ws.p_Pa[i] + ws.lower[i] * ws.p_Pa[i - 1] +
                          ws.upper[i] * ws.p_Pa[i + 1] - ws.rhs[i];
     }
-    // The natural residual r_i = min(p_i − p_cav, F_i/A_ii) [Pa] is zero at
-    // a solution and decides convergence; the active-set rule decides the
-    // next set (degenerate nodes, p = p_cav and F = 0, may flip in roundoff
-    // without harm).
-    // Pressure scale of the tolerance: the film's gauge range, floored at 1 %
-    // of the absolute level so that roundoff of absolute pressures (~1e5 Pa)
+    // Convergence on the natural residual (TestResidual). Pressure scale
+    // of the tolerance: the film's gauge range, floored at 1 % of the
+    // absolute level so that roundoff of absolute pressures (~1e5 Pa)
     // cannot stall the test.
-    double r_max = 0.0;
-    double scale = std::max({std::abs(in.p_combustion_Pa - in.p_crankcase_Pa),
-                             1e-2 * std::max({p_cav, in.p_combustion_Pa, in.p_crankcase_Pa}), 1.0});
-    int active = 0;
-    for (int i = 1; i + 1 < n; ++i) {
-      const double gap = ws.p_Pa[i] - p_cav;
-      const double F = ws.residual[i];
-      r_max = std::max(r_max, std::abs(std::min(gap, F / ws.a_diag[i])));
-      scale = std::max(scale, std::abs(gap));
-      ws.cavitated[i] = F > ws.a_diag[i] * gap ? 1 : 0;
-      active += ws.cavitated[i];
-    }
-    s.change = have_previous ? RelativeChange(ws.p_Pa, ws.p_prev, p_cav) : 1.0;
+    const double scale0 = std::max({std::abs(in.p_combustion_Pa - in.p_crankcase_Pa),
+                                    1e-2 * std::max({p_cav, in.p_combustion_Pa, in.p_crankcase_Pa}), 1.0});
+    const ResidualTest test = TestResidual(ws, n, p_cav, scale0, std::max(opt.tolerance, 1e-11));
+    const int active = test.active;
+    const double scale = test.scale;
+    // Eq. 20 for the report: the last step against the new pressures.
+    s.change = have_previous ? step_sum / std::max(test.gap_sum, 1.0 * (n - 2)) : 1.0;
     s.active_nodes = active;
     s.iterations = it;
-    if (have_previous && r_max <= std::max(opt.tolerance, 1e-11) * scale) {
+    if (have_previous && test.within) {
       // Report the set of the converged solution, not the roundoff flips.
       s.active_nodes = 0;
       for (int i = 1; i + 1 < n; ++i) {
@@ -131,12 +274,27 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
       return s;
     }
     // Newton step δ. Dirichlet edges: δ = 0.
-    ws.p_prev = ws.p_Pa;
     have_previous = true;
-    const int split = projected_steps ? SplitNode(ws, n, p_cav) : -1;
-    if (split > 0) {
-      // One cavitated block: solve the linearised complementarity problem
-      // p + δ ≥ p_cav, F + J δ ≥ 0 directly, which places both edges of the
+    int blocks = projected_steps ? FindSplits(ws, n, p_cav) : 0;
+    if (projected_steps && active == 0) {
+      // Nothing cavitated (a cold start from the linear guess): the
+      // unconstrained Newton step, the active-set step for an empty set,
+      // shows where the film would fall below p_cav; its lowest node seeds
+      // one block for the direct step, which then finds the whole zone at
+      // once (an active-set iteration from the unconstrained step's
+      // negative region needs a few more assemblies).
+      const int lowest = picard ? UnconstrainedPicardStep(g, ws, n, p_cav) : UnconstrainedStep(ws, n, p_cav);
+      if (lowest < 0) {
+        step_sum = ApplyStep(ws, n, false, p_cav);
+        s.iterations = it + 1;
+        continue;
+      }
+      ws.splits[0] = lowest;
+      blocks = 1;
+    }
+    if (blocks > 0) {
+      // Solve the linearised complementarity problem p + δ ≥ p_cav,
+      // F + J δ ≥ 0 directly, which places both edges of every cavitated
       // block at once (projected_tridiagonal.hpp).
       for (int i = 1; i + 1 < n; ++i) {
         ws.t_lower[i] = ws.lower[i];
@@ -147,9 +305,8 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
       }
       ws.t_lower[1] = 0.0;
       ws.t_upper[n - 2] = 0.0;
-      detail::SolveSplitProjected(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.t_bound, 1, n - 2,
-                                  split, ws.scratch);
-      for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.scratch[i];
+      SolveProjectedStep(ws, n, blocks);
+      step_sum = ApplyStep(ws, n, true, p_cav);
       s.iterations = it + 1;
       continue;
     }
@@ -169,7 +326,7 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
     ws.t_lower[1] = 0.0;
     ws.t_upper[n - 2] = 0.0;
     detail::SolveTridiagonal(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, 1, n - 2, ws.scratch);
-    for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.scratch[i];
+    step_sum = ApplyStep(ws, n, false, p_cav);
     s.iterations = it + 1;
   }
   s.converged = false;
@@ -229,7 +386,10 @@ void Reynolds1DWorkspace::Resize(int nodes) {
   dp_dh_valid = false;
   k_face.assign(nodes - 1, 0.0);
   couette_face.assign(nodes - 1, 0.0);
+  half_cube_face.assign(nodes - 1, 0.0);
   cavitated.assign(nodes, 0);
+  splits.assign(nodes, 0);
+  split_free_left.assign(nodes, 0);
   warm = false;
 }
 
@@ -242,13 +402,14 @@ Reynolds1DSummary SolveReynolds1D(const Grid1D& grid, const lubricant::Lubricant
       (input.dt_s > 0.0 && static_cast<int>(input.rho_h_old_kg_m2.size()) != n))
     throw SolverError("SolveReynolds1D: film arrays do not match the grid");
   ws.Resize(n);
-  if (!ws.warm) InitialGuess(input, options.cavitation_pressure_Pa, ws);
+  const bool cold = !ws.warm;
+  if (cold) InitialGuess(input, options.cavitation_pressure_Pa, ws);
   ws.p_Pa[0] = input.p_combustion_Pa;
   ws.p_Pa[n - 1] = input.p_crankcase_Pa;
   ws.cavitated[0] = ws.cavitated[n - 1] = 0;
   const Reynolds1DSummary s = options.method == Method::kSor
                                   ? SolveSor(grid, oil, options, input, ws)
-                                  : SolveActiveSet(grid, oil, options, input, ws);
+                                  : SolveActiveSet(grid, oil, options, input, cold, ws);
   ws.warm = s.converged;
   ws.dp_dh_valid = false;  // p is new
   return s;
@@ -374,16 +535,9 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
     Assemble(g, in, ws, /*jacobian=*/nonlinear);
     ++r.evaluations;
     // Natural residual and the active-set rule, as SolveActiveSet.
-    double r_max = 0.0, scale = p_scale0;
-    int active = 0;
-    for (int i = 1; i + 1 < n; ++i) {
-      const double gap = ws.p_Pa[i] - p_cav;
-      const double F = ws.residual[i];
-      r_max = std::max(r_max, std::abs(std::min(gap, F / ws.a_diag[i])));
-      scale = std::max(scale, std::abs(gap));
-      ws.cavitated[i] = F > ws.a_diag[i] * gap ? 1 : 0;
-      active += ws.cavitated[i];
-    }
+    const ResidualTest test = TestResidual(ws, n, p_cav, p_scale0, std::max(opt.tolerance, 1e-11));
+    const int active = test.active;
+    const double scale = test.scale;
     double film = 0.5 * (ws.p_Pa[0] + ws.p_Pa[n - 1]);
     for (int i = 1; i + 1 < n; ++i) film += ws.p_Pa[i];
     film *= dx;
@@ -396,8 +550,8 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
     r.relative_residual = std::abs(residual) / applied;
     r.reynolds.iterations = it;
     r.reynolds.active_nodes = active;
-    if (!std::isfinite(r_max) || !std::isfinite(residual)) break;
-    if (r_max <= std::max(opt.tolerance, 1e-11) * scale && r.relative_residual <= bal.load_tolerance) {
+    if (!test.finite || !std::isfinite(residual)) break;
+    if (test.within && r.relative_residual <= bal.load_tolerance) {
       r.reynolds.active_nodes = 0;
       for (int i = 1; i + 1 < n; ++i) {
         ws.cavitated[i] = ws.p_Pa[i] - p_cav <= 1e-9 * scale ? 1 : 0;
@@ -413,35 +567,37 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
       ws.dp_dh_valid = have_sensitivity;  // dp/dh_m of the last step's active set
       return r;
     }
-    // Bordered Newton step. For the current active set: J δ0 = −F and
-    // J y = −∂F/∂h_m on free rows (cavitated rows pinned: δ0 = p_cav − p,
-    // y = 0), one factorisation for both. Then the load row
+    // Bordered Newton step: δp = δ0 + y δh, with J δ0 = −F and
+    // J y = −∂F/∂h_m on the free rows (cavitated rows pinned: δ0 = p_cav − p,
+    // y = 0), one elimination for both. Then the load row
     //   Σ w (δ0 + y δh) + W_a' δh = −residual
-    // gives δh, and δp = δ0 + y δh.
+    // gives δh. While the cavitated set is one or a few blocks, δ0 is the
+    // direct complementarity step at fixed h_m (projected_tridiagonal.hpp),
+    // which places the blocks' edges at once, and y belongs to the set that
+    // step finds; otherwise δ0 is the active-set step for the current set.
     const FilmShiftDerivative minus_dF_dh(g, in, ws);
+    const int blocks = it < kProjectedIterations ? FindSplits(ws, n, p_cav) : 0;
+    std::vector<double>& step = blocks > 0 ? ws.scratch : ws.b_step;
     for (int i = 1; i + 1 < n; ++i) {
-      ws.b_sensitivity[i] = minus_dF_dh(i);
-      if (ws.cavitated[i]) {
-        ws.t_lower[i] = ws.t_upper[i] = 0.0;
-        ws.t_diag[i] = 1.0;
-        ws.t_rhs[i] = p_cav - ws.p_Pa[i];
-        ws.b_rhs[i] = 0.0;
-      } else {
-        ws.t_lower[i] = ws.lower[i];
-        ws.t_upper[i] = ws.upper[i];
-        ws.t_diag[i] = ws.diag[i];
-        ws.t_rhs[i] = -ws.residual[i];
-        ws.b_rhs[i] = ws.b_sensitivity[i];
-      }
+      const bool pinned = blocks == 0 && ws.cavitated[i];
+      ws.t_lower[i] = pinned ? 0.0 : ws.lower[i];
+      ws.t_upper[i] = pinned ? 0.0 : ws.upper[i];
+      ws.t_diag[i] = pinned ? 1.0 : ws.diag[i];
+      ws.t_rhs[i] = pinned ? p_cav - ws.p_Pa[i] : -ws.residual[i];
+      ws.b_rhs[i] = pinned ? 0.0 : minus_dF_dh(i);
+      ws.t_bound[i] = p_cav - ws.p_Pa[i];
     }
     ws.t_lower[1] = 0.0;
     ws.t_upper[n - 2] = 0.0;
     ws.dp_dh[0] = ws.dp_dh[n - 1] = 0.0;
-    detail::SolveTridiagonal2(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.b_rhs, 1, n - 2,
-                              ws.b_step, ws.dp_dh);
+    if (blocks > 0)
+      SolveProjectedStep2(ws, n, blocks);
+    else
+      detail::SolveTridiagonal2(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.b_rhs, 1, n - 2,
+                                ws.b_step, ws.dp_dh);
     double dW0 = 0.0, dWdh = 0.0;
     for (int i = 1; i + 1 < n; ++i) {
-      dW0 += ws.b_step[i];
+      dW0 += step[i];
       dWdh += ws.dp_dh[i];
     }
     dW0 *= dx;
@@ -454,25 +610,7 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
     h_next = std::clamp(h_next, 0.25 * h, 4.0 * h);
     h_next = std::clamp(h_next, bal.min_film_m, bal.max_film_m);
     const double dh = h_next - h;
-    const int split = it < kProjectedIterations ? SplitNode(ws, n, p_cav) : -1;
-    if (split > 0) {
-      // One cavitated block: the linearised complementarity problem at the
-      // new h_m, F + J δ + ∂F/∂h δh ≥ 0, solved directly (as SolveActiveSet).
-      for (int i = 1; i + 1 < n; ++i) {
-        ws.t_lower[i] = ws.lower[i];
-        ws.t_upper[i] = ws.upper[i];
-        ws.t_diag[i] = ws.diag[i];
-        ws.t_rhs[i] = -ws.residual[i] + ws.b_sensitivity[i] * dh;
-        ws.t_bound[i] = p_cav - ws.p_Pa[i];
-      }
-      ws.t_lower[1] = 0.0;
-      ws.t_upper[n - 2] = 0.0;
-      detail::SolveSplitProjected(ws.t_lower, ws.t_diag, ws.t_upper, ws.t_rhs, ws.t_bound, 1, n - 2,
-                                  split, ws.scratch);
-      for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.scratch[i];
-    } else {
-      for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += ws.b_step[i] + ws.dp_dh[i] * dh;
-    }
+    for (int i = 1; i + 1 < n; ++i) ws.p_Pa[i] += step[i] + ws.dp_dh[i] * dh;
     if (h_next == h && (h == bal.min_film_m || h == bal.max_film_m) && it > 0) break;  // on a bound
     h = h_next;
   }

@@ -56,6 +56,7 @@ struct Reynolds1DWorkspace {
   // Assembly (the last one, unmodified by the solve) and solver scratch.
   std::vector<double> k_face;        ///< conductance ρh³/(12η) at the faces [kg/(Pa·s)]
   std::vector<double> couette_face;  ///< Couette mass flux u ρ h at the faces [kg/(m·s)]
+  std::vector<double> half_cube_face;  ///< h³/24 at the faces (the Jacobian's ½ h³/12) [m³]
   std::vector<double> drho_dp, dlneta_dp;  ///< pressure derivatives at the nodes
   std::vector<double> rho_over_eta, d_rho_over_eta_dp;  ///< ρ/η and d(ρ/η)/dp at the nodes
   /// Node properties are kept between iterations and solves: they are valid
@@ -71,6 +72,10 @@ struct Reynolds1DWorkspace {
   std::vector<double> a_diag;     ///< diagonal of A (scales the natural residual)
   std::vector<double> t_lower, t_diag, t_rhs, t_upper;  ///< Thomas-solve scratch
   std::vector<double> t_bound;    ///< lower bound p_cav − p of a direct complementarity step
+  /// Split nodes of a direct complementarity step, one per cavitated block,
+  /// and per segment between two splits whether it is free toward its left.
+  std::vector<int> splits;
+  std::vector<char> split_free_left;
   std::vector<double> p_prev, scratch;
   /// dp/dh_m of the last LoadSensitivity, valid while p is that solve's.
   std::vector<double> dp_dh;
