@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ringsim/reynolds/reynolds1d.hpp"
+#include "line_operator2d.hpp"
 #include "ringsim/reynolds/reynolds2d.hpp"
 
 namespace ringsim::reynolds {
@@ -31,15 +32,17 @@ struct Reynolds2DWorkspace::Impl {
   std::vector<double> j_c, j_w, j_e, j_s, j_n;
   // Positions of the row entries in the matrix value array (−1: none).
   std::vector<int> pos_c, pos_w, pos_e, pos_s, pos_n;
-  // Neighbour unknowns per unknown (−1: Dirichlet) and the x-line Thomas
-  // factors of the iterative step (line_krylov2d.hpp).
+  // Neighbour unknowns per unknown (−1: Dirichlet), the operator of the
+  // iterative step and its scratch (line_krylov2d.hpp).
   std::vector<int> nb_w, nb_e, nb_s, nb_n;
-  std::vector<double> line_lower, line_inv, line_cp;
+  std::vector<double> op_c, op_w, op_e, op_s, op_n;
+  detail::LineKrylovScratch krylov;
   Eigen::SparseMatrix<double> matrix;
   Eigen::VectorXd rhs, step;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
   bool ldlt_analyzed = false, lu_analyzed = false;
+  bool symmetric_jacobian = true;  ///< the last active-set solve factorised by LDLT
   std::vector<double> p_prev;
   // Cold-start guess: the 1D solution of each column (reynolds2d.cpp).
   Reynolds1DWorkspace slice;
@@ -47,6 +50,14 @@ struct Reynolds2DWorkspace::Impl {
 };
 
 namespace detail {
+
+/// Seed Eq. 35: the gap pressure, the mean of the two edge pressures unless given.
+double GapPressure2D(const Grid2D& g, const Reynolds2DInput& in);
+
+/// Throws InputError for invalid options, sizes that do not match the grid,
+/// a non-positive / non-finite film, a negative time step or non-finite
+/// speeds and pressures (reynolds2d.hpp).
+void CheckInput2D(const Grid2D& g, const Reynolds2DOptions& opt, const Reynolds2DInput& in);
 
 /// Builds numbering, pattern and scratch for `grid` unless already built.
 void Prepare2D(const Grid2D& grid, Reynolds2DWorkspace& ws);

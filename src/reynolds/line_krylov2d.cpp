@@ -1,7 +1,7 @@
-// The x-line preconditioned BiCGSTAB step of the 2D active-set solver
-// (line_krylov2d.hpp); the same operator as the direct step (FillStep in
-// reynolds2d.cpp): free rows J δ with cavitated columns removed, cavitated
-// rows δ = rhs.
+// The x-line preconditioned BiCGSTAB of the 2D active-set solvers
+// (line_krylov2d.hpp). For Swift–Stieber the operator is that of the direct
+// step (FillStep in reynolds2d.cpp): free rows J δ with cavitated columns
+// removed, cavitated rows δ = rhs.
 #include "line_krylov2d.hpp"
 
 #include <cmath>
@@ -9,96 +9,117 @@
 namespace ringsim::reynolds::detail {
 namespace {
 
-using Impl = Reynolds2DWorkspace::Impl;
 using Eigen::VectorXd;
 
-bool Pinned(const Reynolds2DWorkspace& ws, const Impl& s, int r) { return ws.cavitated[s.node_of[r]] != 0; }
-
-/// y = M x for the step operator.
-void Apply(const Reynolds2DWorkspace& ws, const Impl& s, const VectorXd& x, VectorXd& y) {
-  const int nu = static_cast<int>(s.node_of.size());
-  for (int r = 0; r < nu; ++r) {
-    if (Pinned(ws, s, r)) {
-      y[r] = x[r];
-      continue;
-    }
-    double v = s.j_c[r] * x[r];
-    const int nb[4] = {s.nb_w[r], s.nb_e[r], s.nb_s[r], s.nb_n[r]};
-    const double jv[4] = {s.j_w[r], s.j_e[r], s.j_s[r], s.j_n[r]};
+/// y = op x.
+void Apply(const LineOperator2D& op, const VectorXd& x, VectorXd& y) {
+  for (int r = 0; r < op.size; ++r) {
+    double v = op.c[r] * x[r];
+    const int nb[4] = {op.nb_w[r], op.nb_e[r], op.nb_s[r], op.nb_n[r]};
+    const double cv[4] = {op.w[r], op.e[r], op.s[r], op.n[r]};
     for (int k = 0; k < 4; ++k)
-      if (nb[k] >= 0 && !Pinned(ws, s, nb[k])) v += jv[k] * x[nb[k]];
+      if (nb[k] >= 0 && cv[k] != 0.0) v += cv[k] * x[nb[k]];
     y[r] = v;
   }
 }
 
-/// Thomas factors of the x-line blocks (pinned rows: identity).
-void FactorLines(const Reynolds2DWorkspace& ws, Impl& s) {
-  const int nu = static_cast<int>(s.node_of.size());
-  s.line_lower.resize(nu);
-  s.line_inv.resize(nu);
-  s.line_cp.resize(nu);
+/// Thomas factors of the x-line blocks.
+void FactorLines(const LineOperator2D& op, LineKrylovScratch& k) {
+  const int nu = op.size;
+  k.lower.resize(nu);
+  k.inv.resize(nu);
+  k.cp.resize(nu);
   for (int r = 0; r < nu; ++r) {
-    const bool pin = Pinned(ws, s, r);
-    const bool has_w = s.nb_w[r] >= 0 && !pin && !Pinned(ws, s, s.nb_w[r]);
-    const bool has_e = s.nb_e[r] >= 0 && !pin && !Pinned(ws, s, s.nb_e[r]);
-    const double lo = has_w ? s.j_w[r] : 0.0, up = has_e ? s.j_e[r] : 0.0;
-    const double d = pin ? 1.0 : s.j_c[r];
-    const double den = s.nb_w[r] >= 0 ? d - lo * s.line_cp[r - 1] : d;  // x-lines are contiguous in r
-    s.line_lower[r] = lo;
-    s.line_inv[r] = 1.0 / den;
-    s.line_cp[r] = up * s.line_inv[r];
+    const double lo = op.nb_w[r] >= 0 ? op.w[r] : 0.0, up = op.nb_e[r] >= 0 ? op.e[r] : 0.0;
+    const double den = op.nb_w[r] >= 0 ? op.c[r] - lo * k.cp[r - 1] : op.c[r];  // x-lines are contiguous in r
+    k.lower[r] = lo;
+    k.inv[r] = 1.0 / den;
+    k.cp[r] = up * k.inv[r];
   }
 }
 
 /// z = P⁻¹ b, P the x-line block-diagonal part.
-void Precondition(const Impl& s, const VectorXd& b, VectorXd& z) {
-  const int nu = static_cast<int>(s.node_of.size());
-  for (int r = 0; r < nu; ++r)
-    z[r] = (b[r] - (s.nb_w[r] >= 0 ? s.line_lower[r] * z[r - 1] : 0.0)) * s.line_inv[r];
+void Precondition(const LineOperator2D& op, const LineKrylovScratch& k, const VectorXd& b, VectorXd& z) {
+  const int nu = op.size;
+  for (int r = 0; r < nu; ++r) z[r] = (b[r] - (op.nb_w[r] >= 0 ? k.lower[r] * z[r - 1] : 0.0)) * k.inv[r];
   for (int r = nu - 2; r >= 0; --r)
-    if (s.nb_e[r] >= 0) z[r] -= s.line_cp[r] * z[r + 1];
+    if (op.nb_e[r] >= 0) z[r] -= k.cp[r] * z[r + 1];
 }
 
 }  // namespace
 
-bool SolveStepLineBicgstab(const Reynolds2DWorkspace& ws, Impl& s, double rel_tol, int max_iterations,
-                           int* iterations) {
-  const int nu = static_cast<int>(s.node_of.size());
-  FactorLines(ws, s);
-  VectorXd& x = s.step;
+bool SolveLineBicgstab(const LineOperator2D& op, const VectorXd& rhs, VectorXd& x, LineKrylovScratch& k,
+                       double rel_tol, int max_iterations, int* iterations) {
+  const int nu = op.size;
+  FactorLines(op, k);
   x.setZero(nu);
-  VectorXd r = s.rhs, rhat = s.rhs, p = VectorXd::Zero(nu), v = VectorXd::Zero(nu);
-  VectorXd y(nu), z(nu), t(nu), sv(nu);
-  const double bnorm = s.rhs.norm();
+  k.r = rhs;
+  k.rhat = rhs;
+  k.p.setZero(nu);
+  k.v.setZero(nu);
+  k.y.resize(nu);
+  k.z.resize(nu);
+  k.t.resize(nu);
+  k.sv.resize(nu);
+  const double bnorm = rhs.norm();
   *iterations = 0;
   if (bnorm == 0.0) return true;
   double rho = 1.0, alpha = 1.0, omega = 1.0;
   for (int it = 1; it <= max_iterations; ++it) {
     *iterations = it;
-    const double rho_new = rhat.dot(r);
+    const double rho_new = k.rhat.dot(k.r);
     if (rho_new == 0.0 || !std::isfinite(rho_new)) return false;  // breakdown
     const double beta = (rho_new / rho) * (alpha / omega);
-    p = r + beta * (p - omega * v);
-    Precondition(s, p, y);
-    Apply(ws, s, y, v);
-    alpha = rho_new / rhat.dot(v);
-    sv = r - alpha * v;
-    if (sv.norm() <= rel_tol * bnorm) {
-      x += alpha * y;
+    k.p = k.r + beta * (k.p - omega * k.v);
+    Precondition(op, k, k.p, k.y);
+    Apply(op, k.y, k.v);
+    alpha = rho_new / k.rhat.dot(k.v);
+    k.sv = k.r - alpha * k.v;
+    if (k.sv.norm() <= rel_tol * bnorm) {
+      x += alpha * k.y;
       return true;
     }
-    Precondition(s, sv, z);
-    Apply(ws, s, z, t);
-    const double tt = t.squaredNorm();
+    Precondition(op, k, k.sv, k.z);
+    Apply(op, k.z, k.t);
+    const double tt = k.t.squaredNorm();
     if (tt == 0.0) return false;
-    omega = t.dot(sv) / tt;
-    x += alpha * y + omega * z;
-    r = sv - omega * t;
+    omega = k.t.dot(k.sv) / tt;
+    x += alpha * k.y + omega * k.z;
+    k.r = k.sv - omega * k.t;
     rho = rho_new;
-    if (r.norm() <= rel_tol * bnorm) return true;
+    if (k.r.norm() <= rel_tol * bnorm) return true;
     if (omega == 0.0) return false;
   }
   return false;
+}
+
+bool SolveStepLineBicgstab(const Reynolds2DWorkspace& ws, Reynolds2DWorkspace::Impl& s, double rel_tol,
+                           int max_iterations, int* iterations) {
+  // Pinned (cavitated) rows are identity rows, pinned columns are removed.
+  const int nu = static_cast<int>(s.node_of.size());
+  for (auto* v : {&s.op_c, &s.op_w, &s.op_e, &s.op_s, &s.op_n}) v->resize(nu);
+  auto pinned = [&](int r) { return ws.cavitated[s.node_of[r]] != 0; };
+  for (int r = 0; r < nu; ++r) {
+    const bool pin = pinned(r);
+    s.op_c[r] = pin ? 1.0 : s.j_c[r];
+    auto coupled = [&](int nb, double v) { return nb >= 0 && !pin && !pinned(nb) ? v : 0.0; };
+    s.op_w[r] = coupled(s.nb_w[r], s.j_w[r]);
+    s.op_e[r] = coupled(s.nb_e[r], s.j_e[r]);
+    s.op_s[r] = coupled(s.nb_s[r], s.j_s[r]);
+    s.op_n[r] = coupled(s.nb_n[r], s.j_n[r]);
+  }
+  LineOperator2D op;
+  op.size = nu;
+  op.nb_w = s.nb_w.data();
+  op.nb_e = s.nb_e.data();
+  op.nb_s = s.nb_s.data();
+  op.nb_n = s.nb_n.data();
+  op.c = s.op_c.data();
+  op.w = s.op_w.data();
+  op.e = s.op_e.data();
+  op.s = s.op_s.data();
+  op.n = s.op_n.data();
+  return SolveLineBicgstab(op, s.rhs, s.step, s.krylov, rel_tol, max_iterations, iterations);
 }
 
 }  // namespace ringsim::reynolds::detail

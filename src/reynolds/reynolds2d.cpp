@@ -33,23 +33,15 @@ Reynolds2DWorkspace::~Reynolds2DWorkspace() = default;
 Reynolds2DWorkspace::Reynolds2DWorkspace(Reynolds2DWorkspace&&) noexcept = default;
 Reynolds2DWorkspace& Reynolds2DWorkspace::operator=(Reynolds2DWorkspace&&) noexcept = default;
 
-namespace {
+namespace detail {
 
-using Impl = Reynolds2DWorkspace::Impl;
-
-bool PressureDependent(const lubricant::Lubricant& oil) {
-  const auto& s = oil.spec();
-  return s.viscosity_model != lubricant::ViscosityModel::kIsoviscous ||
-         s.density_model != lubricant::DensityModel::kConstant;
-}
-
-double GapPressure(const Grid2D& g, const Reynolds2DInput& in) {
+double GapPressure2D(const Grid2D& g, const Reynolds2DInput& in) {
   // Seed Eq. 35: the gas in the gap is at the mean of the two edge pressures.
   return std::isnan(g.gap.pressure_Pa) ? 0.5 * (in.p_combustion_Pa + in.p_crankcase_Pa)
                                        : g.gap.pressure_Pa;
 }
 
-void CheckInput(const Grid2D& g, const Reynolds2DOptions& opt, const Reynolds2DInput& in) {
+void CheckInput2D(const Grid2D& g, const Reynolds2DOptions& opt, const Reynolds2DInput& in) {
   std::string why;
   if (!opt.IsValid(&why)) throw InputError("", 0, "reynolds2d", why);
   if (g.nx() < 3 || g.nphi() < 4 || static_cast<int>(g.gap_column.size()) != g.nphi())
@@ -79,11 +71,26 @@ void CheckInput(const Grid2D& g, const Reynolds2DOptions& opt, const Reynolds2DI
   if (!(in.temperature_K > 0.0)) throw InputError("", 0, "reynolds2d.input", "temperature must be positive");
 }
 
+}  // namespace detail
+
+namespace {
+
+using Impl = Reynolds2DWorkspace::Impl;
+
+bool PressureDependent(const lubricant::Lubricant& oil) {
+  const auto& s = oil.spec();
+  return s.viscosity_model != lubricant::ViscosityModel::kIsoviscous ||
+         s.density_model != lubricant::DensityModel::kConstant;
+}
+
+using detail::CheckInput2D;
+using detail::GapPressure2D;
+
 /// Dirichlet values (edges, gap columns) and, when cold, the linear guess
 /// across the face kept ≥ p_cav, as the 1D solver.
 void Boundaries(const Grid2D& g, const Reynolds2DInput& in, double p_cav, Reynolds2DWorkspace& ws) {
   const int nx = g.nx();
-  const double p_gap = GapPressure(g, in);
+  const double p_gap = GapPressure2D(g, in);
   for (int j = 0; j < g.nphi(); ++j) {
     for (int i = 0; i < nx; ++i) {
       double& p = ws.p_Pa[g.Index(i, j)];
@@ -103,7 +110,7 @@ void Boundaries(const Grid2D& g, const Reynolds2DInput& in, double p_cav, Reynol
 }
 
 double PressureScale(const Grid2D& g, const Reynolds2DInput& in, double p_cav) {
-  const double p_gap = GapPressure(g, in);
+  const double p_gap = GapPressure2D(g, in);
   return std::max({std::abs(in.p_combustion_Pa - in.p_crankcase_Pa),
                    1e-2 * std::max({p_cav, in.p_combustion_Pa, in.p_crankcase_Pa, p_gap}), 1.0});
 }
@@ -219,6 +226,7 @@ Reynolds2DSummary SolveActiveSet(const Grid2D& g, const lubricant::Lubricant& oi
   const int limit = std::max(opt.max_iterations, g.nx() + g.nphi());
   Reynolds2DSummary r;
   r.unknowns = nu;
+  s.symmetric_jacobian = !nonlinear;
   for (int it = 0; it <= limit; ++it) {
     if (it == 0 || nonlinear) {
       detail::UpdateProperties2D(oil, iso, in, it == 0, ws);
@@ -332,7 +340,7 @@ Reynolds2DSummary SolveSor(const Grid2D& g, const lubricant::Lubricant& oil,
 Reynolds2DSummary SolveReynolds2D(const Grid2D& grid, const lubricant::Lubricant& oil,
                                   const Reynolds2DOptions& options, const Reynolds2DInput& input,
                                   Reynolds2DWorkspace& ws) {
-  CheckInput(grid, options, input);
+  CheckInput2D(grid, options, input);
   detail::Prepare2D(grid, ws);
   const bool cold = !ws.warm;
   Boundaries(grid, input, options.cavitation_pressure_Pa, ws);
@@ -356,6 +364,47 @@ std::vector<double> LoadPerLength(const Grid2D& g, const Reynolds2DWorkspace& ws
     w[j] = sum * g.x.dx_m;
   }
   return w;
+}
+
+double LoadSensitivity2D(const Grid2D& g, const Reynolds2DOptions& opt, const Reynolds2DInput& in,
+                         Reynolds2DWorkspace& ws) {
+  if (!ws.warm || !ws.impl || opt.method != Method2D::kActiveSet)
+    throw SolverError("LoadSensitivity2D: needs a converged active-set solve in the workspace");
+  Impl& s = *ws.impl;
+  // Differentiating F(p, h) = 0 for a uniform shift of h on the converged
+  // active set (cavitated nodes stay at p_cav): J dp/dh = −∂F/∂h with
+  // ∂k/∂h = 3k/h on every face, ∂C/∂h = C/h and the squeeze (dx/Δt) ρ.
+  const int nu = static_cast<int>(s.node_of.size()), nx = s.nx, nphi = s.nphi;
+  const double inv_dx = 1.0 / g.x.dx_m, cy = g.x.dx_m / (g.dy_m * g.dy_m);
+  const double sq = in.dt_s > 0.0 ? g.x.dx_m / in.dt_s : 0.0;
+  const double* p = ws.p_Pa.data();
+  FillStep(ws, opt.cavitation_pressure_Pa, s);  // the matrix of the final set
+  for (int r = 0; r < nu; ++r) {
+    const int node = s.node_of[r];
+    if (ws.cavitated[node]) {
+      s.rhs[r] = 0.0;
+      continue;
+    }
+    const int i = node % nx, j = node / nx;
+    const int S = ((j + nphi - 1) % nphi) * nx + i, N = ((j + 1) % nphi) * nx + i;
+    const int fw = j * (nx - 1) + i - 1, fe = fw + 1;
+    auto dk = [](double k, double h) { return 3.0 * k / h; };
+    double d = dk(s.k_x[fw], s.h_x[fw]) * (p[node] - p[node - 1]) * inv_dx +
+               dk(s.k_x[fe], s.h_x[fe]) * (p[node] - p[node + 1]) * inv_dx +
+               dk(s.k_y[S], s.h_y[S]) * (p[node] - p[S]) * cy + dk(s.k_y[node], s.h_y[node]) * (p[node] - p[N]) * cy +
+               s.couette_x[fe] / s.h_x[fe] - s.couette_x[fw] / s.h_x[fw];
+    if (sq > 0.0) d += sq * ws.rho_kg_m3[node];
+    s.rhs[r] = -d;
+  }
+  int krylov_iterations = 0;
+  const bool iterative = opt.linear_solver == LinearSolver2D::kLineBicgstab &&
+                         detail::SolveStepLineBicgstab(ws, s, opt.krylov_tolerance, opt.krylov_max_iterations,
+                                                       &krylov_iterations);
+  if (!iterative) Factorise(s.symmetric_jacobian, s);
+  double dw = 0.0;
+  for (int r = 0; r < nu; ++r)
+    if (!ws.cavitated[s.node_of[r]]) dw += s.step[r];  // interior nodes: trapezoid weight 1
+  return dw * g.x.dx_m * g.dy_m;
 }
 
 double TotalLoad(const Grid2D& g, const Reynolds2DWorkspace& ws, double p_ref) {

@@ -104,6 +104,16 @@ Reynolds2DSummary SolveReynolds2D(const Grid2D& grid, const lubricant::Lubricant
                                   const Reynolds2DOptions& options, const Reynolds2DInput& input,
                                   Reynolds2DWorkspace& ws);
 
+/// dW_total/dh_m [N/m] of the last converged active-set solve for a uniform
+/// shift of the whole film (nodes and x-faces), for its final active set
+/// (cavitated nodes stay at p_cav; ρ(p), η(p) enter through the final
+/// Jacobian, the shear-thinning factor is held): one extra linear solve
+/// with the final matrix (options.linear_solver as in the solve). `input`
+/// and `options` must be those of that solve. Used by the cycle's Newton
+/// iteration on h_m. Throws SolverError without a converged solve.
+double LoadSensitivity2D(const Grid2D& grid, const Reynolds2DOptions& options, const Reynolds2DInput& input,
+                         Reynolds2DWorkspace& ws);
+
 /// Film load per unit circumferential length of each column,
 /// w_j = ∫ (p − p_ref) dx (trapezoid over the x-nodes) [N/m].
 std::vector<double> LoadPerLength(const Grid2D& grid, const Reynolds2DWorkspace& ws, double p_ref_Pa);

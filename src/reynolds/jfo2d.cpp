@@ -1,0 +1,349 @@
+// SPEC §5: mass-conserving JFO cavitation in 2D over (x, φ), p–θ
+// complementarity (Giacopini et al. 2010) by the semismooth Newton /
+// primal–dual active-set method of the 1D solver (jfo1d.cpp) with one
+// 5-point sparse solve per iteration (docs/theory.md "JFO in 2D").
+#include "ringsim/reynolds/jfo2d.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "assembly.hpp"
+#include "assembly2d.hpp"
+#include "jfo2d_system.hpp"
+#include "ringsim/common/input_error.hpp"
+
+namespace ringsim::reynolds {
+
+Jfo2DWorkspace::Jfo2DWorkspace() = default;
+Jfo2DWorkspace::~Jfo2DWorkspace() = default;
+Jfo2DWorkspace::Jfo2DWorkspace(Jfo2DWorkspace&&) noexcept = default;
+Jfo2DWorkspace& Jfo2DWorkspace::operator=(Jfo2DWorkspace&&) noexcept = default;
+
+namespace {
+
+using Impl2D = Reynolds2DWorkspace::Impl;
+using ImplJfo = Jfo2DWorkspace::Impl;
+
+void CheckJfoInput(const Grid2D& g, const Reynolds2DOptions& opt, const Jfo2DInput& in) {
+  detail::CheckInput2D(g, opt, in.film);
+  if (opt.method != Method2D::kActiveSet)
+    throw InputError("", 0, "jfo2d", "JFO cavitation needs the active-set method (not SOR)");
+  const auto& f = in.inlet_film_fraction;
+  if (!f.empty() && static_cast<int>(f.size()) != g.nphi())
+    throw InputError("", 0, "jfo2d.inlet_film_fraction",
+                     "needs one value per φ column (n_phi = " + std::to_string(g.nphi()) + "), got " +
+                         std::to_string(f.size()));
+  for (size_t j = 0; j < f.size(); ++j)
+    if (!(f[j] > 0.0 && f[j] <= 1.0))
+      throw InputError("", 0, "jfo2d.inlet_film_fraction",
+                       "inlet film fraction of column " + std::to_string(j) + " must lie in (0, 1], got " +
+                           std::to_string(f[j]));
+}
+
+double InletFraction(const Jfo2DInput& in, int j) {
+  return in.inlet_film_fraction.empty() ? 1.0 : in.inlet_film_fraction[j];
+}
+
+/// Edge and gap pressures. As in 1D, an edge (or gap) gas pressure below
+/// p_cav would drain a cavitated neighbour below θ = 0, so it acts at p_cav.
+struct EdgePressures {
+  double first, last, gap;
+};
+EdgePressures Edges(const Grid2D& g, const Reynolds2DInput& in, double p_cav) {
+  return {std::max(in.p_combustion_Pa, p_cav), std::max(in.p_crankcase_Pa, p_cav),
+          std::max(detail::GapPressure2D(g, in), p_cav)};
+}
+
+void SetBoundaries(const Grid2D& g, const EdgePressures& e, Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws) {
+  const int nx = g.nx();
+  for (int j = 0; j < g.nphi(); ++j) {
+    if (g.gap_column[j]) {
+      for (int i = 0; i < nx; ++i) {
+        ws.p_Pa[g.Index(i, j)] = e.gap;
+        jws.theta[g.Index(i, j)] = 1.0;
+        jws.full[g.Index(i, j)] = 1;
+      }
+      continue;
+    }
+    ws.p_Pa[g.Index(0, j)] = e.first;
+    ws.p_Pa[g.Index(nx - 1, j)] = e.last;
+    jws.full[g.Index(0, j)] = jws.full[g.Index(nx - 1, j)] = 1;
+  }
+}
+
+/// Edge values of θ per column (jfo1d.cpp): the upstream edge is the
+/// supply, the downstream edge carries what leaves through the last face.
+void SetEdgeFilmFractions(const Grid2D& g, const Jfo2DInput& in, Jfo2DWorkspace& jws) {
+  const int nx = g.nx();
+  const bool forward = in.film.entrainment_m_s >= 0.0;
+  for (int j = 0; j < g.nphi(); ++j) {
+    if (g.gap_column[j]) continue;
+    double* th = jws.theta.data() + g.Index(0, j);
+    if (forward) {
+      th[0] = InletFraction(in, j);
+      th[nx - 1] = th[nx - 2];
+    } else {
+      th[nx - 1] = InletFraction(in, j);
+      th[0] = th[1];
+    }
+  }
+}
+
+/// Pinned pressures (jfo1d.cpp UpdatePinnedPressures, per column): p_cav,
+/// except in a starved column, where the cavitated block touching the
+/// upstream edge and the first full node after it sit at that edge's gas
+/// pressure (the gas pushes no oil in; only the supply film enters).
+void UpdatePinnedPressures(const Grid2D& g, const Jfo2DInput& in, const EdgePressures& e, double p_cav,
+                           Jfo2DWorkspace& jws) {
+  std::fill(jws.p_pin.begin(), jws.p_pin.end(), p_cav);
+  if (in.inlet_film_fraction.empty()) return;
+  const int nx = g.nx();
+  const bool forward = in.film.entrainment_m_s >= 0.0;
+  const double p_in = forward ? e.first : e.last;
+  const int dir = forward ? 1 : -1, first = forward ? 1 : nx - 2, end = forward ? nx - 1 : 0;
+  for (int j = 0; j < g.nphi(); ++j) {
+    if (g.gap_column[j] || !(in.inlet_film_fraction[j] < 1.0)) continue;
+    int i = first;
+    for (; i != end && !jws.full[g.Index(i, j)]; i += dir) jws.p_pin[g.Index(i, j)] = p_in;
+    if (i != end) jws.p_pin[g.Index(i, j)] = p_in;
+  }
+}
+
+/// Cold start: each column outside the gap solved as an independent 1D JFO
+/// film (jfo1d.hpp: same x-grid, rows, inlet and θ history), warm-started
+/// from its neighbour. The circumferential flow and the gap then move the
+/// cavitation and reformation fronts by a few nodes, which the 2D iteration
+/// corrects in a few sparse solves.
+void SliceGuess(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds2DOptions& opt,
+                const Jfo2DInput& input, Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws) {
+  ImplJfo& J = *jws.impl;
+  const Reynolds2DInput& in = input.film;
+  const int nx = g.nx();
+  ReynoldsOptions o;
+  o.nodes = nx;
+  o.cavitation = Cavitation::kJfo;
+  o.cavitation_pressure_Pa = opt.cavitation_pressure_Pa;
+  o.tolerance = opt.tolerance;
+  o.max_iterations = opt.max_iterations;
+  J.slice_node.resize(nx);
+  J.slice_face.resize(nx - 1);
+  J.slice_old.resize(nx);
+  Jfo1DInput in1;
+  in1.film.h_node_m = J.slice_node;
+  in1.film.h_face_m = J.slice_face;
+  in1.film.entrainment_m_s = in.entrainment_m_s;
+  in1.film.sliding_m_s = in.sliding_m_s;
+  in1.film.p_combustion_Pa = in.p_combustion_Pa;
+  in1.film.p_crankcase_Pa = in.p_crankcase_Pa;
+  in1.film.temperature_K = in.temperature_K;
+  in1.film.dt_s = in.dt_s;
+  if (in.dt_s > 0.0) in1.film.rho_h_old_kg_m2 = J.slice_old;
+  J.slice_jfo.warm = false;
+  jws.slice_iterations = 0;
+  for (int j = 0; j < g.nphi(); ++j) {
+    if (g.gap_column[j]) continue;
+    const int base = g.Index(0, j);
+    for (int i = 0; i < nx; ++i) J.slice_node[i] = in.h_node_m[base + i];
+    if (in.dt_s > 0.0)
+      for (int i = 0; i < nx; ++i) J.slice_old[i] = in.rho_h_old_kg_m2[base + i];
+    for (int i = 0; i + 1 < nx; ++i)
+      J.slice_face[i] = in.h_xface_m.empty() ? 0.5 * (J.slice_node[i] + J.slice_node[i + 1])
+                                             : in.h_xface_m[j * (nx - 1) + i];
+    in1.inlet_film_fraction = InletFraction(input, j);
+    const auto r = SolveJfo1D(g.x, oil, o, in1, J.slice, J.slice_jfo);
+    jws.slice_iterations += r.iterations;
+    for (int i = 1; i + 1 < nx; ++i) {
+      ws.p_Pa[base + i] = J.slice.p_Pa[i];
+      jws.theta[base + i] = J.slice_jfo.theta[i];
+      jws.full[base + i] = J.slice_jfo.full[i];
+    }
+    if (!r.converged) J.slice_jfo.warm = false;  // do not carry a failed start to the next column
+  }
+}
+
+double PressureScale(const Reynolds2DInput& in, const EdgePressures& e, double p_cav,
+                     const std::vector<double>& p) {
+  double scale = std::max({std::abs(in.p_combustion_Pa - in.p_crankcase_Pa),
+                           1e-2 * std::max({p_cav, in.p_combustion_Pa, in.p_crankcase_Pa, e.gap}), 1.0});
+  for (double v : p) scale = std::max(scale, std::abs(v - p_cav));
+  return scale;
+}
+
+}  // namespace
+
+Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds2DOptions& opt,
+                             const Jfo2DInput& input, Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws) {
+  CheckJfoInput(g, opt, input);
+  const Reynolds2DInput& in = input.film;
+  detail::Prepare2D(g, ws);
+  detail::PrepareJfo2D(g, ws, jws);
+  Impl2D& s = *ws.impl;
+  ImplJfo& J = *jws.impl;
+  const double p_cav = opt.cavitation_pressure_Pa;
+  const EdgePressures edges = Edges(g, in, p_cav);
+  const int nu = static_cast<int>(s.node_of.size());
+  const bool nonlinear = detail::PressureDependent(oil);
+  const auto iso = oil.AtTemperature(in.temperature_K);
+  auto cold_start = [&] {
+    SetBoundaries(g, edges, ws, jws);
+    SliceGuess(g, oil, opt, input, ws, jws);
+  };
+  J.p_cav = p_cav;
+  if (!jws.warm || !ws.warm) cold_start();
+  SetBoundaries(g, edges, ws, jws);
+  SetEdgeFilmFractions(g, input, jws);
+
+  Reynolds2DSummary r;
+  r.unknowns = nu;
+  jws.restarts = 0;
+  // As in 1D: a warm start far from the solution moves each front about one
+  // node per iteration; past this many the solve restarts once from the
+  // column-wise 1D solutions.
+  constexpr int kRestartAfter = 12;
+  const int limit = std::max(opt.max_iterations, g.nx() + g.nphi());
+  const double tol = std::max(opt.tolerance, 1e-11);
+  bool refresh = true;
+  for (int it = 0; it < limit; ++it) {
+    if (it == kRestartAfter && jws.restarts == 0) {
+      cold_start();
+      SetEdgeFilmFractions(g, input, jws);
+      ++jws.restarts;
+      refresh = true;
+    }
+    if (refresh || nonlinear) detail::UpdateProperties2D(oil, iso, in, refresh, ws);
+    refresh = false;
+    detail::AssembleJfo2D(g, in, ws, jws);
+    UpdatePinnedPressures(g, input, edges, p_cav, jws);
+    const double scale = PressureScale(in, edges, p_cav, ws.p_Pa);
+    // Natural residuals and the primal–dual switching rule of jfo1d.cpp: a
+    // full node below its pinned pressure cavitates, an over-filled
+    // cavitated node (θ > 1) becomes full, all at once.
+    double r_max = 0.0;
+    int switches = 0, active = 0;
+    for (int q = 0; q < nu; ++q) {
+      const int node = s.node_of[q];
+      if (jws.full[node]) {
+        r_max = std::max(r_max, std::abs(J.residual[q]) / (J.jp_c[q] * scale));
+        if (ws.p_Pa[node] - jws.p_pin[node] < -tol * scale) jws.full[node] = 0, ++switches;
+      } else {
+        if (J.jt_c[q] > 0.0) r_max = std::max(r_max, std::abs(J.residual[q]) / J.jt_c[q]);
+        if (jws.theta[node] > 1.0 + tol) jws.full[node] = 1, ++switches;
+      }
+      active += jws.full[node] ? 0 : 1;
+    }
+    r.iterations = it;
+    r.active_nodes = active;
+    r.residual = r_max;
+    if (!std::isfinite(r_max)) break;
+    if (it > 0 && switches == 0 && r_max <= tol) {
+      r.converged = true;
+      break;
+    }
+    UpdatePinnedPressures(g, input, edges, p_cav, jws);
+    detail::LoadJfoStep(ws, jws, p_cav, /*load_rhs=*/true);
+    detail::SolveJfoStep(ws, jws, opt, &r.krylov_iterations);
+    for (int q = 0; q < nu; ++q) {
+      const int node = s.node_of[q];
+      if (jws.full[node]) {
+        ws.p_Pa[node] += J.step[q];
+        jws.theta[node] = 1.0;
+      } else {
+        ws.p_Pa[node] = jws.p_pin[node];
+        jws.theta[node] += J.step[q];
+      }
+    }
+    SetEdgeFilmFractions(g, input, jws);
+    r.iterations = it + 1;
+  }
+  std::fill(ws.cavitated.begin(), ws.cavitated.end(), 0);
+  for (int q = 0; q < nu; ++q) ws.cavitated[s.node_of[q]] = jws.full[s.node_of[q]] ? 0 : 1;
+  jws.warm = ws.warm = r.converged;
+  return r;
+}
+
+double Jfo2DLoadSensitivity(const Grid2D& g, const Jfo2DInput& input, Reynolds2DWorkspace& ws,
+                            Jfo2DWorkspace& jws) {
+  if (!jws.warm || !ws.warm || !ws.impl || !jws.impl || jws.impl->built_for != ws.impl.get())
+    throw SolverError("Jfo2DLoadSensitivity: needs a converged SolveJfo2D in the workspaces");
+  // Differentiating R(p, θ, h) = 0 for a uniform shift of h on the converged
+  // set (jfo1d.cpp JfoLoadSensitivity): J dz/dh = −∂R/∂h with ∂k/∂h = 3k/h
+  // on every face, ∂(a θ)/∂h = u ρ_face θ_up and the squeeze (dx/Δt) ρ θ.
+  const Reynolds2DInput& in = input.film;
+  Impl2D& s = *ws.impl;
+  ImplJfo& J = *jws.impl;
+  const int nu = static_cast<int>(s.node_of.size()), nx = g.nx(), nphi = g.nphi();
+  const double dx = g.x.dx_m, inv_dx = 1.0 / dx, cy = dx / (g.dy_m * g.dy_m);
+  const double u = in.entrainment_m_s, sq = in.dt_s > 0.0 ? dx / in.dt_s : 0.0;
+  const double* p = ws.p_Pa.data();
+  const double* th = jws.theta.data();
+  // The Jacobian rows of the last assembly, nothing pinned (the rows hold
+  // the converged state, so the right side of the step is replaced).
+  detail::LoadJfoStep(ws, jws, J.p_cav, /*load_rhs=*/false);
+  for (int r = 0; r < nu; ++r) {
+    const int node = s.node_of[r], i = node % nx, j = node / nx;
+    const int S = ((j + nphi - 1) % nphi) * nx + i, N = ((j + 1) % nphi) * nx + i;
+    const int fw = j * (nx - 1) + i - 1, fe = fw + 1;
+    auto dk = [](double k, double h) { return 3.0 * k / h; };
+    double d = dk(s.k_x[fw], s.h_x[fw]) * (p[node] - p[node - 1]) * inv_dx +
+               dk(s.k_x[fe], s.h_x[fe]) * (p[node] - p[node + 1]) * inv_dx +
+               dk(s.k_y[S], s.h_y[S]) * (p[node] - p[S]) * cy + dk(s.k_y[node], s.h_y[node]) * (p[node] - p[N]) * cy;
+    d += J.a_x[fe] / s.h_x[fe] * th[detail::UpwindNode(node, node + 1, u)] -
+         J.a_x[fw] / s.h_x[fw] * th[detail::UpwindNode(node - 1, node, u)];
+    if (sq > 0.0) d += sq * ws.rho_kg_m3[node] * th[node];
+    J.rhs[r] = -d;
+  }
+  Reynolds2DOptions o;  // the step's solver: line BiCGSTAB, LU fallback
+  o.linear_solver = LinearSolver2D::kLineBicgstab;
+  o.krylov_tolerance = 1e-12;
+  int its = 0;
+  detail::SolveJfoStep(ws, jws, o, &its);
+  double dw = 0.0;
+  for (int r = 0; r < nu; ++r) {
+    J.dz_dh[r] = J.step[r];
+    if (jws.full[s.node_of[r]]) dw += J.step[r];  // interior nodes: trapezoid weight 1; edges dp = 0
+  }
+  return dw * dx * g.dy_m;
+}
+
+Jfo2DMassBalance ComputeJfo2DMassBalance(const Grid2D& g, const Jfo2DInput& input, const Reynolds2DWorkspace& ws,
+                                         const Jfo2DWorkspace& jws) {
+  if (!ws.impl || !jws.impl || jws.impl->built_for != ws.impl.get())
+    throw SolverError("ComputeJfo2DMassBalance: no SolveJfo2D result in the workspaces");
+  const Reynolds2DInput& in = input.film;
+  const Impl2D& s = *ws.impl;
+  const ImplJfo& J = *jws.impl;
+  const int nx = g.nx(), nphi = g.nphi();
+  const double dx = g.x.dx_m, dy = g.dy_m, u = in.entrainment_m_s;
+  const double* p = ws.p_Pa.data();
+  const double* th = jws.theta.data();
+  // Mass flux through x-face (i+½, j) per unit circumferential length.
+  auto qx = [&](int i, int j) {
+    const int f = j * (nx - 1) + i, a = g.Index(i, j);
+    return J.a_x[f] * th[detail::UpwindNode(a, a + 1, u)] - s.k_x[f] * (p[a + 1] - p[a]) / dx;
+  };
+  Jfo2DMassBalance b;
+  const bool forward = u >= 0.0;
+  for (int j = 0; j < nphi; ++j) {
+    if (g.gap_column[j]) continue;
+    const double q0 = qx(0, j) * dy, q1 = qx(nx - 2, j) * dy;
+    b.inflow_kg_s += forward ? q0 : -q1;
+    b.outflow_kg_s += forward ? q1 : -q0;
+    const int js = (j + nphi - 1) % nphi, jn = (j + 1) % nphi;
+    for (int i = 1; i + 1 < nx; ++i) {
+      const int node = g.Index(i, j);
+      // φ-faces of length dx into a gap column: pressure-driven only.
+      if (g.gap_column[jn]) b.gap_exchange_kg_s += s.k_y[node] * (p[node] - p[g.Index(i, jn)]) / dy * dx;
+      if (g.gap_column[js]) b.gap_exchange_kg_s += s.k_y[g.Index(i, js)] * (p[node] - p[g.Index(i, js)]) / dy * dx;
+      const double m = ws.rho_kg_m3[node] * th[node] * in.h_node_m[node];
+      b.content_kg += m * dx * dy;
+      if (in.dt_s > 0.0) b.accumulation_kg_s += (m - in.rho_h_old_kg_m2[node]) * dx * dy / in.dt_s;
+    }
+  }
+  const double ref = std::max({std::abs(b.inflow_kg_s), std::abs(b.outflow_kg_s), std::abs(b.gap_exchange_kg_s),
+                               std::abs(b.accumulation_kg_s), 1e-300});
+  b.relative_error = std::abs(b.inflow_kg_s - b.outflow_kg_s - b.gap_exchange_kg_s - b.accumulation_kg_s) / ref;
+  return b;
+}
+
+}  // namespace ringsim::reynolds
