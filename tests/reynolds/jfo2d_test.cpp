@@ -210,5 +210,231 @@ TEST(Jfo2D, MassBalanceClosesSteadyAndTransientWithGap) {
   EXPECT_LT(bt.relative_error, 1e-6);
 }
 
+TEST(Jfo2D, Cos2FilmRedistributesLoadAndGapIsHeld) {
+  const auto oil = IsoviscousOil();
+  RingGap gap;
+  gap.width_m = 0.2e-3;
+  const Grid2D g(kWidth, 121, kRadius, 144, gap);
+  const auto prof = Profile(g.x);
+  const double a = 0.3 * kHm;  // order-2 bore distortion Δh = a cos 2φ
+  const auto h = ComposeFilm(g, prof, kHm, FourierShape({0.0, 0.0, a}, {}));
+  Reynolds2DWorkspace ws, ss;
+  Jfo2DWorkspace jws;
+  const Jfo2DInput in{Film2D(h), {}};
+  const auto s = SolveJfo2D(g, oil, Options2D(), in, ws, jws);
+  ASSERT_TRUE(s.converged) << s.iterations;
+  const auto w = LoadPerLength(g, ws, kPcav);
+  // The uniform film at the mean h_m, by the 1D JFO solver.
+  const auto hu = ComposeFilm(g, prof, kHm, {});
+  Slice sl(g, hu, 0, Film2D(hu));
+  Reynolds1DWorkspace w1;
+  Jfo1DWorkspace j1;
+  ASSERT_TRUE(SolveJfo1D(g.x, oil, Options1D(g.nx()), sl.in, w1, j1).converged);
+  const double w_uniform = Load1D(g.x, w1.p_Pa);
+  // Thickest film at φ = 0, π (cos 2φ = 1), thinnest at π/2, 3π/2.
+  const int j90 = g.nphi() / 4, j180 = g.nphi() / 2, j270 = 3 * g.nphi() / 4;
+  EXPECT_GT(w[j90], 1.3 * w_uniform);
+  EXPECT_LT(w[j180], 0.9 * w_uniform);
+  EXPECT_NEAR(w[j90], w[j270], 1e-9 * w_uniform);
+  EXPECT_NEAR(*std::max_element(w.begin(), w.end()), w[j90], 1e-9 * w_uniform);
+  double mean = 0.0;
+  for (int j = 0; j < g.nphi(); ++j)
+    if (!g.gap_column[j]) mean += w[j];
+  int open = 0;
+  for (char c : g.gap_column) open += c ? 0 : 1;
+  mean /= open;
+  // Gap columns: Dirichlet at the Eq. 35 mean, θ = 1; the rest is 1D-like.
+  const double p_gap = 0.5 * (kPc + kPl);
+  int gap_columns = 0;
+  for (int j = 0; j < g.nphi(); ++j) {
+    if (!g.gap_column[j]) continue;
+    ++gap_columns;
+    for (int i = 0; i < g.nx(); ++i) {
+      EXPECT_EQ(ws.p_Pa[g.Index(i, j)], p_gap);
+      EXPECT_EQ(jws.theta[g.Index(i, j)], 1.0);
+    }
+  }
+  ASSERT_GE(gap_columns, 1);
+  ASSERT_TRUE(SolveReynolds2D(g, oil, Options2D(), Film2D(h), ss).converged);
+  const double w_jfo = TotalLoad(g, ws, kPcav), w_ss = TotalLoad(g, ss, kPcav);
+  const auto b = ComputeJfo2DMassBalance(g, in, ws, jws);
+  std::printf("[JFO 2D cos2φ] a/h_m = 0.3: w(thin) = %.5g, w(thick) = %.5g, w(uniform, 1D JFO) = %.5g N/m, "
+              "mean over open columns %.5g (%+.2f %%); %d gap column(s) at %.3g Pa, w(gap) = %.3g; "
+              "total JFO %.6g N vs SS %.6g N (%+.2e); mass balance %.1e; %d iterations\n",
+              w[j90], w[j180], w_uniform, mean, 100.0 * (mean / w_uniform - 1.0), gap_columns, p_gap, w[0],
+              w_jfo, w_ss, w_jfo / w_ss - 1.0, b.relative_error, s.iterations);
+  // W(h) is convex (≈ 1/h), so a zero-mean variation raises the mean (Jensen).
+  EXPECT_GT(mean, w_uniform);
+  EXPECT_LT(mean, 1.2 * w_uniform);
+  EXPECT_LT(b.relative_error, 1e-6);
+  // The gap at 3 bar feeds its cavitated neighbours by pressure flow only
+  // (φ-conductance ~(dx/dy)² of the x one): the totals stay close.
+  EXPECT_REL_NEAR(w_jfo, w_ss, 2e-3);
+  // Loads mirror about the gap at φ = 0.
+  for (int j = 1; j < g.nphi() / 2; ++j) EXPECT_NEAR(w[j], w[g.nphi() - j], 1e-8 * w_uniform);
+}
+
+TEST(Jfo2D, StarvedInletPerColumnLowersLoad) {
+  // Uniform film; the oil on the liner ahead of the ring is 1.6 µm in half
+  // of the columns (φ < π) and flooded in the others.
+  const auto oil = IsoviscousOil();
+  const Grid2D g(kWidth, 161, kRadius, 48);
+  const auto h = ComposeFilm(g, Profile(g.x), kHm, {});
+  const double h_in = 0.5 * (h[0] + h[1]);  // the inlet face
+  const double theta_in = 1.6e-6 / h_in;
+  std::vector<double> fraction(g.nphi(), 1.0);
+  for (int j = 0; j < g.nphi() / 2; ++j) fraction[j] = theta_in;
+  Jfo2DInput in{Film2D(h), fraction};
+  Reynolds2DWorkspace ws, wf;
+  Jfo2DWorkspace jws, jf;
+  const auto s = SolveJfo2D(g, oil, Options2D(), in, ws, jws);
+  ASSERT_TRUE(s.converged) << s.iterations;
+  ASSERT_TRUE(SolveJfo2D(g, oil, Options2D(), Jfo2DInput{Film2D(h), {}}, wf, jf).converged);
+  const auto w = LoadPerLength(g, ws, kPcav), wfl = LoadPerLength(g, wf, kPcav);
+  // Far from the flooded/starved boundaries each column is the 1D solution.
+  Slice starved(g, h, 0, in.film, theta_in), flooded(g, h, 0, in.film);
+  Reynolds1DWorkspace w1;
+  Jfo1DWorkspace j1;
+  ASSERT_TRUE(SolveJfo1D(g.x, oil, Options1D(g.nx()), starved.in, w1, j1).converged);
+  const double w_starved_1d = Load1D(g.x, w1.p_Pa);
+  j1.warm = false;
+  ASSERT_TRUE(SolveJfo1D(g.x, oil, Options1D(g.nx()), flooded.in, w1, j1).converged);
+  const double w_flooded_1d = Load1D(g.x, w1.p_Pa);
+  const int js = g.nphi() / 4, jf_ = 3 * g.nphi() / 4;
+  const auto b = ComputeJfo2DMassBalance(g, in, ws, jws);
+  double supply = 0.0;  // all that enters a starved column is the supply film's Couette flux
+  for (int j = 0; j < g.nphi(); ++j) supply += (j < g.nphi() / 2 ? 1.0 : 0.0) * kU * 850.0 * h_in * theta_in * g.dy_m;
+  std::printf("[JFO 2D starved] θ_in = %.3f (1.6 um of oil): w(starved col) = %.5g (1D %.5g), w(flooded col) = %.5g "
+              "(1D %.5g), total %.5g N vs flooded %.5g N; mass balance %.1e; %d iterations\n",
+              theta_in, w[js], w_starved_1d, w[jf_], w_flooded_1d, TotalLoad(g, ws, kPcav), TotalLoad(g, wf, kPcav),
+              b.relative_error, s.iterations);
+  EXPECT_LT(w_starved_1d, 0.95 * w_flooded_1d);
+  EXPECT_REL_NEAR(w[js], w_starved_1d, 1e-3);
+  EXPECT_REL_NEAR(w[jf_], w_flooded_1d, 1e-3);
+  EXPECT_REL_NEAR(wfl[js], w_flooded_1d, 1e-3);
+  for (int j = 0; j < g.nphi(); ++j) EXPECT_LE(w[j], wfl[j] * (1.0 + 1e-9)) << j;
+  EXPECT_LT(TotalLoad(g, ws, kPcav), TotalLoad(g, wf, kPcav));
+  EXPECT_LT(b.relative_error, 1e-6);
+  EXPECT_GT(b.inflow_kg_s, supply);  // the flooded half takes in more
+}
+
+TEST(Jfo2D, LoadSensitivitiesMatchFiniteDifferences) {
+  const auto oil = PiezoviscousOil();
+  RingGap gap;
+  gap.width_m = 0.2e-3;
+  const Grid2D g(kWidth, 101, kRadius, 36, gap);
+  const auto prof = Profile(g.x);
+  const auto shape = FourierShape({0.0, 0.0, 0.2 * kHm}, {});
+  // Old content: the film 40 nm thicker 20 µs ago, partly filled.
+  const auto h_old = ComposeFilm(g, prof, kHm + 40e-9, shape);
+  std::vector<double> old;
+  for (double v : h_old) old.push_back(850.0 * 0.9 * v);
+  auto jfo_load = [&](double hm, double* slope) {
+    const auto h = ComposeFilm(g, prof, hm, shape);
+    Jfo2DInput in{Film2D(h), {}};
+    in.film.dt_s = 2e-5;
+    in.film.rho_h_old_kg_m2 = old;
+    Reynolds2DWorkspace ws;
+    Jfo2DWorkspace jws;
+    EXPECT_TRUE(SolveJfo2D(g, oil, Options2D(), in, ws, jws).converged);
+    if (slope) *slope = Jfo2DLoadSensitivity(g, in, ws, jws);
+    return TotalLoad(g, ws, 0.0);
+  };
+  auto ss_load = [&](double hm, double* slope, LinearSolver2D solver) {
+    const auto h = ComposeFilm(g, prof, hm, shape);
+    Reynolds2DWorkspace ws;
+    EXPECT_TRUE(SolveReynolds2D(g, oil, Options2D(solver), Film2D(h), ws).converged);
+    if (slope) *slope = LoadSensitivity2D(g, Options2D(solver), Film2D(h), ws);
+    return TotalLoad(g, ws, 0.0);
+  };
+  const double dh = 1e-10;
+  double jfo_slope = 0.0;
+  jfo_load(kHm, &jfo_slope);
+  const double jfo_fd = (jfo_load(kHm + dh, nullptr) - jfo_load(kHm - dh, nullptr)) / (2 * dh);
+  std::printf("[load slope] JFO 2D dW/dh_m = %.6e N/m, finite difference %.6e (%+.2e)\n", jfo_slope, jfo_fd,
+              jfo_slope / jfo_fd - 1.0);
+  EXPECT_LT(jfo_slope, 0.0);
+  EXPECT_REL_NEAR(jfo_slope, jfo_fd, 0.02);
+  for (auto solver : {LinearSolver2D::kDirect, LinearSolver2D::kLineBicgstab}) {
+    double ss_slope = 0.0;
+    ss_load(kHm, &ss_slope, solver);
+    const double ss_fd = (ss_load(kHm + dh, nullptr, solver) - ss_load(kHm - dh, nullptr, solver)) / (2 * dh);
+    std::printf("[load slope] Swift-Stieber 2D dW/dh_m = %.6e N/m, finite difference %.6e (%+.2e)\n", ss_slope,
+                ss_fd, ss_slope / ss_fd - 1.0);
+    EXPECT_REL_NEAR(ss_slope, ss_fd, 0.02);
+  }
+  Reynolds2DWorkspace cold;
+  EXPECT_THROW(LoadSensitivity2D(g, Options2D(), Film2D(old), cold), SolverError);
+}
+
+TEST(Jfo2D, WarmStartConvergesInFewIterationsAndMatchesColdSolve) {
+  const auto oil = PiezoviscousOil();
+  const Grid2D g(kWidth, 121, kRadius, 60);
+  const auto prof = Profile(g.x);
+  const auto shape = FourierShape({0.0, 0.0, 0.2 * kHm}, {});
+  Reynolds2DWorkspace ws;
+  Jfo2DWorkspace jws;
+  const auto h1 = ComposeFilm(g, prof, kHm, shape);
+  const auto cold = SolveJfo2D(g, oil, Options2D(), Jfo2DInput{Film2D(h1), {}}, ws, jws);
+  ASSERT_TRUE(cold.converged);
+  int worst = 0;
+  std::vector<double> h;
+  for (double f : {1.005, 1.01, 0.995}) {  // a crank loop's small film changes
+    h = ComposeFilm(g, prof, f * kHm, shape);
+    const auto warm = SolveJfo2D(g, oil, Options2D(), Jfo2DInput{Film2D(h), {}}, ws, jws);
+    ASSERT_TRUE(warm.converged);
+    EXPECT_EQ(jws.restarts, 0);
+    worst = std::max(worst, warm.iterations);
+  }
+  Reynolds2DWorkspace wc;
+  Jfo2DWorkspace jc;
+  ASSERT_TRUE(SolveJfo2D(g, oil, Options2D(), Jfo2DInput{Film2D(h), {}}, wc, jc).converged);
+  std::printf("[JFO 2D warm start] cold %d iterations (%d 1D slice iterations), warm at most %d\n", cold.iterations,
+              jws.slice_iterations, worst);
+  EXPECT_LE(worst, 4);
+  EXPECT_REL_NEAR(TotalLoad(g, ws, kPcav), TotalLoad(g, wc, kPcav), 1e-9);
+}
+
+TEST(Jfo2D, BadInputGivesClearErrors) {
+  const auto oil = IsoviscousOil();
+  const Grid2D g(kWidth, 41, kRadius, 12);
+  auto h = ComposeFilm(g, Profile(g.x), kHm, {});
+  Reynolds2DWorkspace ws;
+  Jfo2DWorkspace jws;
+  auto expect_error = [&](const Jfo2DInput& in, const Reynolds2DOptions& o, const std::string& key,
+                          const std::string& text) {
+    try {
+      SolveJfo2D(g, oil, o, in, ws, jws);
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.key(), key);
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  std::vector<double> wrong_size(g.nphi() - 1, 0.5), zero(g.nphi(), 0.5), above(g.nphi(), 0.5);
+  zero[3] = 0.0;
+  above[5] = 1.5;
+  expect_error(Jfo2DInput{Film2D(h), wrong_size}, Options2D(), "jfo2d.inlet_film_fraction", "one value per φ column");
+  expect_error(Jfo2DInput{Film2D(h), zero}, Options2D(), "jfo2d.inlet_film_fraction", "column 3 must lie in (0, 1]");
+  expect_error(Jfo2DInput{Film2D(h), above}, Options2D(), "jfo2d.inlet_film_fraction", "column 5 must lie in (0, 1]");
+  std::vector<double> short_h(h.begin(), h.end() - 1);
+  expect_error(Jfo2DInput{Film2D(short_h), {}}, Options2D(), "reynolds2d.film", "node values");
+  h[17] = -1e-7;
+  expect_error(Jfo2DInput{Film2D(h), {}}, Options2D(), "reynolds2d.film", "positive");
+  h[17] = kHm;
+  auto sor = Options2D();
+  sor.method = Method2D::kSor;
+  expect_error(Jfo2DInput{Film2D(h), {}}, sor, "jfo2d", "active-set");
+  auto bad = Options2D();
+  bad.tolerance = 0.0;
+  expect_error(Jfo2DInput{Film2D(h), {}}, bad, "reynolds2d", "tolerance");
+  Jfo2DInput transient{Film2D(h), {}};
+  transient.film.dt_s = 1e-5;  // no old content
+  expect_error(transient, Options2D(), "reynolds2d.input", "previous");
+  Reynolds2DWorkspace fresh;
+  Jfo2DWorkspace fresh_j;
+  EXPECT_THROW(Jfo2DLoadSensitivity(g, Jfo2DInput{Film2D(h), {}}, fresh, fresh_j), SolverError);
+}
+
 }  // namespace
 }  // namespace ringsim::reynolds
