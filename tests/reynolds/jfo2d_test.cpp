@@ -436,5 +436,81 @@ TEST(Jfo2D, BadInputGivesClearErrors) {
   EXPECT_THROW(Jfo2DLoadSensitivity(g, Jfo2DInput{Film2D(h), {}}, fresh, fresh_j), SolverError);
 }
 
+// A textured slider: the unit cell of a periodic array of dimples, L = 1 mm
+// wide along the sliding direction and 1 mm long across it (periodic in y:
+// the grid's "bore" has a circumference of 1 mm), a parallel film of 1 µm
+// with one smooth dimple (cos² in the distance from its centre, radius
+// 0.15 mm, depth 2 µm) upstream of the centre, both edges at 1 bar, p_cav = 0
+// (the 2D version of the pocketed slider of jfo_test.cpp). The dimple's
+// diverging entry cavitates; Swift–Stieber reforms as soon as the pressure
+// rises, JFO only once the dimple has refilled (Ausas et al. 2007).
+constexpr double kCellX = 1e-3, kCellY = 0.5e-3, kCellH = 1e-6, kDimpleDepth = 2e-6, kDimpleRadius = 0.15e-3;
+constexpr double kCellEdges = 1e5;
+
+struct DimpleResult {
+  double load_N = 0.0;
+  int iterations = 0;
+  double balance = 0.0;
+};
+
+DimpleResult DimpleLoad(int nodes, bool jfo) {
+  const auto oil = IsoviscousOil();
+  const Grid2D g(kCellX, nodes, kCellY / (2.0 * kPi), (nodes - 1) / 2);  // dy = dx
+  std::vector<double> h(g.size());
+  for (int j = 0; j < g.nphi(); ++j)
+    for (int i = 0; i < g.nx(); ++i) {
+      const double dx = g.x.x_m[i] + 0.2e-3, dy = g.radius_m * g.phi_rad[j] - 0.5 * kCellY;
+      const double r = std::sqrt(dx * dx + dy * dy) / kDimpleRadius;
+      const double c = r < 1.0 ? std::cos(0.5 * kPi * r) : 0.0;
+      h[g.Index(i, j)] = kCellH + kDimpleDepth * c * c;
+    }
+  Reynolds2DInput f;
+  f.h_node_m = h;
+  f.entrainment_m_s = 2.5;
+  f.sliding_m_s = 5.0;
+  f.p_combustion_Pa = f.p_crankcase_Pa = kCellEdges;
+  f.temperature_K = kT;
+  auto o = Options2D(LinearSolver2D::kDirect);
+  o.cavitation_pressure_Pa = 0.0;
+  o.max_iterations = 400;
+  Reynolds2DWorkspace ws;
+  Jfo2DWorkspace jws;
+  DimpleResult r;
+  const Jfo2DInput in{f, {}};
+  const auto s = jfo ? SolveJfo2D(g, oil, o, in, ws, jws) : SolveReynolds2D(g, oil, o, f, ws);
+  EXPECT_TRUE(s.converged) << nodes << " " << s.iterations << " " << s.residual;
+  EXPECT_GT(s.active_nodes, 0);
+  r.iterations = s.iterations;
+  if (jfo) r.balance = ComputeJfo2DMassBalance(g, in, ws, jws).relative_error;
+  r.load_N = TotalLoad(g, ws, kCellEdges);
+  return r;
+}
+
+TEST(Jfo2D, DimpledCellDiffersFromSwiftStieberAndConverges) {
+  // dx = dy: the x-lines no longer dominate, so this case uses the direct
+  // steps. Three grids, each halving both spacings: the observed order by
+  // Richardson, p = log2((w1 − w2)/(w2 − w3)).
+  const double w_ss = DimpleLoad(121, false).load_N;
+  std::vector<double> w;
+  for (int n : {61, 121, 241}) {
+    const auto r = DimpleLoad(n, true);
+    w.push_back(r.load_N);
+    std::printf("[dimpled cell] %3d x %3d nodes: JFO load %.6e N (%d iterations, mass balance %.1e)\n", n, (n - 1) / 2,
+                r.load_N, r.iterations, r.balance);
+    EXPECT_LT(r.balance, 1e-6);
+  }
+  const double order = std::log2((w[0] - w[1]) / (w[1] - w[2]));
+  const double extrapolated = w[2] + (w[2] - w[1]) / (std::pow(2.0, order) - 1.0);
+  std::printf("[dimpled cell] Swift-Stieber %.6e N (121 nodes), JFO/SS = %.3f; JFO observed order %.2f, "
+              "extrapolated %.6e N, finest grid error %.2e\n",
+              w_ss, w[2] / w_ss, order, extrapolated, w[2] / extrapolated - 1.0);
+  RecordProperty("jfo2d_dimple_observed_order", std::to_string(order));
+  EXPECT_LT(w[2], 0.1 * w_ss);  // the models differ by far more than discretisation
+  EXPECT_GT(w[2], 0.0);
+  EXPECT_GT(order, 0.7);  // first-order upwind θ at the reformation front
+  EXPECT_LT(order, 1.5);
+  EXPECT_LT(std::abs(w[2] / extrapolated - 1.0), 0.02);
+}
+
 }  // namespace
 }  // namespace ringsim::reynolds
