@@ -190,7 +190,13 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
     SliceGuess(g, oil, opt, input, ws, jws);
   };
   J.p_cav = p_cav;
-  if (!jws.warm || !ws.warm) cold_start();
+  J.dz_dh_valid = false;
+  // A flow reversal (across u = 0 at a dead centre) swaps inlet and outlet:
+  // the previous fronts are no start at all (each would move one node per
+  // iteration), the 1D columns are.
+  const bool reversed = J.u_m_s * in.entrainment_m_s < 0.0;
+  if (in.entrainment_m_s != 0.0) J.u_m_s = in.entrainment_m_s;
+  if (!jws.warm || !ws.warm || reversed) cold_start();
   SetBoundaries(g, edges, ws, jws);
   SetEdgeFilmFractions(g, input, jws);
 
@@ -303,7 +309,23 @@ double Jfo2DLoadSensitivity(const Grid2D& g, const Jfo2DInput& input, Reynolds2D
     J.dz_dh[r] = J.step[r];
     if (jws.full[s.node_of[r]]) dw += J.step[r];  // interior nodes: trapezoid weight 1; edges dp = 0
   }
+  J.dz_dh_valid = true;
   return dw * dx * g.dy_m;
+}
+
+void Jfo2DPredictUniformShift(double dh_m, Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws) {
+  if (!jws.warm || !ws.warm || !jws.impl || !jws.impl->dz_dh_valid || !ws.impl) return;
+  ImplJfo& J = *jws.impl;
+  const auto& s = *ws.impl;
+  const int nu = static_cast<int>(s.node_of.size());
+  for (int r = 0; r < nu; ++r) {
+    const int node = s.node_of[r];
+    if (jws.full[node])
+      ws.p_Pa[node] = std::max(J.p_cav, ws.p_Pa[node] + dh_m * J.dz_dh[r]);
+    else
+      jws.theta[node] = std::min(1.0, jws.theta[node] + dh_m * J.dz_dh[r]);
+  }
+  J.dz_dh_valid = false;
 }
 
 Jfo2DMassBalance ComputeJfo2DMassBalance(const Grid2D& g, const Jfo2DInput& input, const Reynolds2DWorkspace& ws,

@@ -20,6 +20,7 @@ struct Jfo2DWorkspace::Impl {
   int nx = 0, nphi = 0;
   std::vector<char> gap_column;
   double p_cav = 0.0;  ///< cavitation pressure of the last solve [Pa]
+  double u_m_s = 0.0;  ///< entrainment speed of the last solve with u ≠ 0 [m/s]
   /// Couette coefficient u (ρh)_face per unit θ of the x-faces, index j·(nx−1)+i [kg/(m·s)].
   std::vector<double> a_x;
   // Per unknown: mass residual R (divided by dy) [kg/(m·s)], ∂R/∂p of the
@@ -35,6 +36,7 @@ struct Jfo2DWorkspace::Impl {
   detail::LineKrylovScratch krylov;
   /// d(p or θ)/dh_m per unknown of the last Jfo2DLoadSensitivity.
   std::vector<double> dz_dh;
+  bool dz_dh_valid = false;
   // Cold start: the 1D JFO solution of each column.
   Reynolds1DWorkspace slice;
   Jfo1DWorkspace slice_jfo;

@@ -158,7 +158,7 @@ TEST(Jfo2D, SteadyFloodedRingEqualsSwiftStieber2D) {
   // Cavitation runs to the 1 bar trailing edge (= p_cav): no reformation,
   // so the full-film pressures of both models coincide.
   const auto oil = PiezoviscousOil();
-  const Grid2D g(kWidth, 161, kRadius, 72);
+  const Grid2D g(kWidth, 121, kRadius, 48);
   const auto h = ComposeFilm(g, Profile(g.x), kHm, FourierShape({0.0, 0.0, 0.3 * kHm}, {}));
   for (auto solver : {LinearSolver2D::kDirect, LinearSolver2D::kLineBicgstab}) {
     Reynolds2DWorkspace ss, ws;
@@ -393,6 +393,68 @@ TEST(Jfo2D, WarmStartConvergesInFewIterationsAndMatchesColdSolve) {
               jws.slice_iterations, worst);
   EXPECT_LE(worst, 4);
   EXPECT_REL_NEAR(TotalLoad(g, ws, kPcav), TotalLoad(g, wc, kPcav), 1e-9);
+}
+
+TEST(Jfo2D, PredictedWarmStartNeedsNoMoreIterations) {
+  // The radial balance's Newton on h_m: slope, predictor, solve at the new h_m.
+  const auto oil = PiezoviscousOil();
+  const Grid2D g(kWidth, 121, kRadius, 60);
+  const auto prof = Profile(g.x);
+  const auto shape = FourierShape({0.0, 0.0, 0.2 * kHm}, {});
+  const auto h1 = ComposeFilm(g, prof, kHm, shape), h2 = ComposeFilm(g, prof, kHm + 15e-9, shape);
+  Reynolds2DWorkspace a, b;
+  Jfo2DWorkspace ja, jb;
+  const Jfo2DInput in1{Film2D(h1), {}}, in2{Film2D(h2), {}};
+  ASSERT_TRUE(SolveJfo2D(g, oil, Options2D(), in1, a, ja).converged);
+  ASSERT_TRUE(SolveJfo2D(g, oil, Options2D(), in1, b, jb).converged);
+  const double slope = Jfo2DLoadSensitivity(g, in1, b, jb);
+  const double w1 = TotalLoad(g, b, kPcav);
+  Jfo2DPredictUniformShift(15e-9, b, jb);
+  const double w_predicted = TotalLoad(g, b, kPcav);
+  const auto plain = SolveJfo2D(g, oil, Options2D(), in2, a, ja);
+  const auto predicted = SolveJfo2D(g, oil, Options2D(), in2, b, jb);
+  ASSERT_TRUE(plain.converged && predicted.converged);
+  const double w2 = TotalLoad(g, b, kPcav);
+  std::printf("[JFO 2D predictor] dW/dh_m = %.4e N/m; W %.6g -> %.6g N, predicted %.6g (%+.2e); iterations plain %d, "
+              "predicted %d\n",
+              slope, w1, w2, w_predicted, w_predicted / w2 - 1.0, plain.iterations, predicted.iterations);
+  EXPECT_LE(predicted.iterations, plain.iterations);
+  EXPECT_LT(std::abs(w_predicted - w2), 0.05 * std::abs(w2 - w1));  // first order: the error is O(dh²)
+  EXPECT_REL_NEAR(TotalLoad(g, a, kPcav), w2, 1e-9);
+}
+
+TEST(Jfo2D, FlowReversalAndDeadCentreMatch1D) {
+  // A crank loop passes through u = 0 (squeeze only) and reverses the flow;
+  // the warm 2D solves must land on the 1D solutions of a uniform film.
+  const auto oil = PiezoviscousOil();
+  const Grid2D g(kWidth, 161, kRadius, 24);
+  const auto h = ComposeFilm(g, Profile(g.x), kHm, {});
+  Reynolds2DWorkspace ws;
+  Jfo2DWorkspace jws;
+  ASSERT_TRUE(SolveJfo2D(g, oil, Options2D(), Jfo2DInput{Film2D(h), {}}, ws, jws).converged);
+  std::vector<double> old(g.size());
+  for (int k = 0; k < g.size(); ++k) old[k] = ws.rho_kg_m3[k] * jws.theta[k] * h[k];
+  const auto h2 = ComposeFilm(g, Profile(g.x), kHm - 10e-9, {});
+  for (double u : {0.0, -3.0, 4.0}) {
+    Jfo2DInput in{Film2D(h2, u), {}};
+    in.film.dt_s = 2e-5;
+    in.film.rho_h_old_kg_m2 = old;
+    const auto s = SolveJfo2D(g, oil, Options2D(), in, ws, jws);
+    ASSERT_TRUE(s.converged) << u << " " << s.iterations;
+    Slice sl(g, h2, 0, in.film);
+    Reynolds1DWorkspace w1;
+    Jfo1DWorkspace j1;
+    ASSERT_TRUE(SolveJfo1D(g.x, oil, Options1D(g.nx()), sl.in, w1, j1).converged);
+    const double load1 = Load1D(g.x, w1.p_Pa);
+    const double worst = WorstColumn(LoadPerLength(g, ws, kPcav), load1);
+    const auto b = ComputeJfo2DMassBalance(g, in, ws, jws);
+    std::printf("[JFO 2D warm, u = %+.0f m/s, squeeze] W1D = %.6g N/m, max |w_j/W1D - 1| = %.2e, %d iterations "
+                "(%d restarts), mass balance %.1e\n",
+                u, load1, worst, s.iterations, jws.restarts, b.relative_error);
+    EXPECT_LE(worst, 1e-3);
+    EXPECT_LT(b.relative_error, 1e-6);
+    EXPECT_EQ(jws.restarts, 0);  // a reversal starts from the 1D columns at once
+  }
 }
 
 TEST(Jfo2D, BadInputGivesClearErrors) {

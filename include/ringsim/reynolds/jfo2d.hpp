@@ -84,6 +84,12 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& grid, const lubricant::Lubricant& oil
 double Jfo2DLoadSensitivity(const Grid2D& grid, const Jfo2DInput& input, Reynolds2DWorkspace& ws,
                             Jfo2DWorkspace& jws);
 
+/// First-order predictor of the warm start for a film shifted uniformly by
+/// dh_m [m], from the last Jfo2DLoadSensitivity (p ≥ p_cav and θ ≤ 1
+/// kept), as JfoPredictUniformShift in 1D. Does nothing without a valid
+/// sensitivity; a solve invalidates it.
+void Jfo2DPredictUniformShift(double dh_m, Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws);
+
 /// Mass balance of the last solve over the interior control volumes [kg/s]:
 /// inflow through the upstream edge faces, outflow through the downstream
 /// ones (both ≥ 0 for a film carried along u; signed), the pressure-driven
