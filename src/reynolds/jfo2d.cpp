@@ -328,6 +328,15 @@ void Jfo2DPredictUniformShift(double dh_m, Reynolds2DWorkspace& ws, Jfo2DWorkspa
   J.dz_dh_valid = false;
 }
 
+void Jfo2DOilContent(const Reynolds2DInput& film, const Reynolds2DWorkspace& ws, const Jfo2DWorkspace& jws,
+                     std::vector<double>* out) {
+  const size_t n = film.h_node_m.size();
+  if (ws.rho_kg_m3.size() != n || jws.theta.size() != n)
+    throw SolverError("Jfo2DOilContent: the workspaces do not hold a solve of this film");
+  out->resize(n);
+  for (size_t k = 0; k < n; ++k) (*out)[k] = ws.rho_kg_m3[k] * jws.theta[k] * film.h_node_m[k];
+}
+
 Jfo2DMassBalance ComputeJfo2DMassBalance(const Grid2D& g, const Jfo2DInput& input, const Reynolds2DWorkspace& ws,
                                          const Jfo2DWorkspace& jws) {
   if (!ws.impl || !jws.impl || jws.impl->built_for != ws.impl.get())

@@ -193,8 +193,19 @@ TEST(Jfo2D, MassBalanceClosesSteadyAndTransientWithGap) {
   EXPECT_NE(b.gap_exchange_kg_s, 0.0);
   EXPECT_LT(b.relative_error, 1e-6);
   // Transient: the film opens by 50 nm in 20 µs from the steady content.
-  std::vector<double> old(g.size());
-  for (int k = 0; k < g.size(); ++k) old[k] = ws.rho_kg_m3[k] * jws.theta[k] * h[k];
+  std::vector<double> old;
+  Jfo2DOilContent(in.film, ws, jws, &old);
+  double content = 0.0;
+  for (int j = 0; j < g.nphi(); ++j)
+    for (int i = 1; i + 1 < g.nx(); ++i)
+      if (!g.gap_column[j]) content += old[g.Index(i, j)] * g.x.dx_m * g.dy_m;
+  EXPECT_REL_NEAR(b.content_kg, content, 1e-12);
+  // The cavitated zone holds less oil than a full film would.
+  double full_content = 0.0;
+  for (int j = 0; j < g.nphi(); ++j)
+    for (int i = 1; i + 1 < g.nx(); ++i)
+      if (!g.gap_column[j]) full_content += ws.rho_kg_m3[g.Index(i, j)] * h[g.Index(i, j)] * g.x.dx_m * g.dy_m;
+  EXPECT_LT(content, 0.95 * full_content);
   const auto h2 = ComposeFilm(g, Profile(g.x), kHm + 50e-9, FourierShape({0.0, 0.0, 0.3 * kHm}, {}));
   Jfo2DInput tin{Film2D(h2), {}};
   tin.film.dt_s = 2e-5;

@@ -90,6 +90,11 @@ double Jfo2DLoadSensitivity(const Grid2D& grid, const Jfo2DInput& input, Reynold
 /// sensitivity; a solve invalidates it.
 void Jfo2DPredictUniformShift(double dh_m, Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws);
 
+/// The oil content ρθh per node of the last solve [kg/m²] (size nx·n_phi,
+/// Grid2D::Index): the film.rho_h_old_kg_m2 of the next crank step.
+void Jfo2DOilContent(const Reynolds2DInput& film, const Reynolds2DWorkspace& ws, const Jfo2DWorkspace& jws,
+                     std::vector<double>* rho_theta_h_kg_m2);
+
 /// Mass balance of the last solve over the interior control volumes [kg/s]:
 /// inflow through the upstream edge faces, outflow through the downstream
 /// ones (both ≥ 0 for a film carried along u; signed), the pressure-driven
