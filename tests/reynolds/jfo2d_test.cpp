@@ -468,6 +468,51 @@ TEST(Jfo2D, FlowReversalAndDeadCentreMatch1D) {
   }
 }
 
+TEST(Jfo2D, CrankSequenceTransportsOilAs1D) {
+  // Ten implicit-Euler steps of a crank-like motion (u = 5 cos ωt through a
+  // dead centre and back, h_m breathing by ±40 nm), θ history carried from
+  // step to step by Jfo2DOilContent, warm starts throughout: every step of
+  // the uniform 2D film equals the 1D JFO sequence, and each balance closes.
+  const auto oil = PiezoviscousOil();
+  const Grid2D g(kWidth, 121, kRadius, 12);
+  const double dt = 5e-5;
+  Reynolds2DWorkspace ws;
+  Jfo2DWorkspace jws;
+  Reynolds1DWorkspace w1;
+  Jfo1DWorkspace j1;
+  std::vector<double> old2, old1;
+  int total = 0, worst_its = 0;
+  double worst = 0.0, worst_balance = 0.0;
+  for (int step = 0; step < 10; ++step) {
+    const double phase = 2.0 * kPi * step / 10.0 + 0.1;
+    const double u = kU * std::cos(phase);
+    const auto h = ComposeFilm(g, Profile(g.x), kHm + 40e-9 * std::sin(phase), {});
+    Jfo2DInput in{Film2D(h, u), {}};
+    if (step > 0) {
+      in.film.dt_s = dt;
+      in.film.rho_h_old_kg_m2 = old2;
+    }
+    const auto s = SolveJfo2D(g, oil, Options2D(), in, ws, jws);
+    ASSERT_TRUE(s.converged) << step;
+    Slice sl(g, h, 0, in.film);
+    if (step > 0) sl.in.film.rho_h_old_kg_m2 = old1;
+    ASSERT_TRUE(SolveJfo1D(g.x, oil, Options1D(g.nx()), sl.in, w1, j1).converged) << step;
+    const double load1 = Load1D(g.x, w1.p_Pa);
+    worst = std::max(worst, WorstColumn(LoadPerLength(g, ws, kPcav), load1));
+    worst_balance = std::max(worst_balance, ComputeJfo2DMassBalance(g, in, ws, jws).relative_error);
+    total += s.iterations;
+    worst_its = std::max(worst_its, s.iterations);
+    Jfo2DOilContent(in.film, ws, jws, &old2);
+    old1.resize(g.nx());
+    for (int i = 0; i < g.nx(); ++i) old1[i] = w1.rho_kg_m3[i] * j1.theta[i] * h[i];
+  }
+  std::printf("[JFO 2D crank sequence] 10 steps: max |w_j/W1D - 1| = %.2e, max mass-balance error %.1e, "
+              "%d iterations in all (at most %d)\n",
+              worst, worst_balance, total, worst_its);
+  EXPECT_LE(worst, 1e-3);
+  EXPECT_LT(worst_balance, 1e-6);
+}
+
 TEST(Jfo2D, BadInputGivesClearErrors) {
   const auto oil = IsoviscousOil();
   const Grid2D g(kWidth, 41, kRadius, 12);
