@@ -192,6 +192,18 @@ TEST(Jfo2D, MassBalanceClosesSteadyAndTransientWithGap) {
   EXPECT_GT(b.inflow_kg_s, 0.0);
   EXPECT_NE(b.gap_exchange_kg_s, 0.0);
   EXPECT_LT(b.relative_error, 1e-6);
+  // A column of the JFO solution as a 1D workspace (ExtractColumn) carries
+  // the θ-weighted Couette fluxes: its face fluxes sum to the balance's.
+  Reynolds1DWorkspace col;
+  double in_sum = 0.0, out_sum = 0.0;
+  for (int j = 0; j < g.nphi(); ++j) {
+    if (g.gap_column[j]) continue;
+    ExtractColumn(g, ws, j, col);
+    in_sum += FaceMassFlux(g.x, col, 0) * g.dy_m;
+    out_sum += FaceMassFlux(g.x, col, g.nx() - 2) * g.dy_m;
+  }
+  EXPECT_REL_NEAR(in_sum, b.inflow_kg_s, 1e-12);
+  EXPECT_REL_NEAR(out_sum, b.outflow_kg_s, 1e-12);
   // Transient: the film opens by 50 nm in 20 µs from the steady content.
   std::vector<double> old;
   Jfo2DOilContent(in.film, ws, jws, &old);
