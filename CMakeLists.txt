@@ -45,6 +45,7 @@ file(GLOB_RECURSE RINGSIM_CORE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/src/reynolds/*.cpp
   ${PROJECT_SOURCE_DIR}/src/cycle/*.cpp
   ${PROJECT_SOURCE_DIR}/src/section/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/ring/*.cpp
   ${PROJECT_SOURCE_DIR}/src/io/*.cpp
   ${PROJECT_SOURCE_DIR}/src/inverse/*.cpp)
 add_library(ringsim_core ${RINGSIM_CORE_SOURCES})

@@ -1,0 +1,64 @@
+// Rules of RingStructureSpec and BoreShape (docs/formats.md, [ring.structure]).
+#include "ringsim/ring/structure_spec.hpp"
+
+#include <cmath>
+
+#include "ringsim/common/validation.hpp"
+
+namespace ringsim::ring {
+
+double BoreShape::Deviation_m(double phi) const {
+  double d = 0.0;
+  for (std::size_t i = 0; i < cos_m.size(); ++i) d += cos_m[i] * std::cos((i + 2.0) * phi);
+  for (std::size_t i = 0; i < sin_m.size(); ++i) d += sin_m[i] * std::sin((i + 2.0) * phi);
+  return d;
+}
+
+bool BoreShape::Round() const {
+  for (double a : cos_m)
+    if (a != 0.0) return false;
+  for (double b : sin_m)
+    if (b != 0.0) return false;
+  return true;
+}
+
+bool BoreShape::IsValid(std::string* why) const {
+  // SPEC §6 names orders 2..8 (from measurements); higher orders are allowed
+  // but must stay resolvable by the mesh, which RingStructureSpec checks.
+  for (std::size_t i = 0; i < cos_m.size(); ++i)
+    if (!std::isfinite(cos_m[i]))
+      return validation::RejectField(why, "bore_cos_m[" + std::to_string(i) + "]", cos_m[i], "must be finite");
+  for (std::size_t i = 0; i < sin_m.size(); ++i)
+    if (!std::isfinite(sin_m[i]))
+      return validation::RejectField(why, "bore_sin_m[" + std::to_string(i) + "]", sin_m[i], "must be finite");
+  return true;
+}
+
+bool RingStructureSpec::IsValid(std::string* why) const {
+  // At least 8 elements per wavelength of the highest bore order keeps the
+  // Hermite interpolation of cos nφ below ~1e-4 relative.
+  const std::size_t orders = std::max(bore.cos_m.size(), bore.sin_m.size());
+  const int min_elements = std::max<int>(12, 8 * static_cast<int>(orders + 1));
+  if (elements < min_elements)
+    return validation::RejectField(why, "elements", elements,
+                                   "must be >= " + std::to_string(min_elements) + " (8 per wave of the highest bore order, at least 12)");
+  if (elements > 2000) return validation::RejectField(why, "elements", elements, "must be <= 2000 (dense modal solve)");
+  if (in_plane_modes < 0) return validation::RejectField(why, "in_plane_modes", in_plane_modes, "must be >= 0");
+  if (out_of_plane_modes < 0)
+    return validation::RejectField(why, "out_of_plane_modes", out_of_plane_modes, "must be >= 0");
+  // A family has 4 dofs per node, 3 of them rigid-body modes; keep well
+  // inside the resolved part of the spectrum.
+  const int resolved = elements;
+  if (in_plane_modes > resolved)
+    return validation::RejectField(why, "in_plane_modes", in_plane_modes, "must be <= elements = " + std::to_string(elements));
+  if (out_of_plane_modes > resolved)
+    return validation::RejectField(why, "out_of_plane_modes", out_of_plane_modes,
+                                   "must be <= elements = " + std::to_string(elements));
+  if (!(std::isfinite(damping_ratio) && damping_ratio >= 0.0 && damping_ratio < 1.0))
+    return validation::RejectField(why, "damping_ratio", damping_ratio, "must be in [0, 1)");
+  if (!(std::isfinite(gap_at_bore_m) && gap_at_bore_m > 0.0 && gap_at_bore_m < 0.05))
+    return validation::RejectField(why, "gap_at_bore_m", gap_at_bore_m, "must be > 0 and < 0.05 m");
+  return bore.IsValid(why);
+}
+
+}  // namespace ringsim::ring
