@@ -10,10 +10,13 @@
 namespace ringsim::ring {
 namespace {
 
-// Below this fraction of EI/(ρAR⁴) an eigenvalue is a rigid-body mode: the
-// lowest flexible ω² of a ring (split or closed) is O(1) of that scale, the
-// rigid ones round-off (≈ 1e-12 of the largest ω²).
-constexpr double kRigidFraction = 1e-6;
+// A ring free in space has exactly three rigid-body motions per family
+// (in plane: two translations, the rotation; out of plane: the axial
+// translation, two tilts), split or closed. Hermite cubics in φ represent
+// cos φ, sin φ only to O(h⁴), so the FE gives them a tiny ω² instead of 0
+// (≈ 1e-7 EI/(ρAR⁴) at 72 elements, far below the lowest flexible ω², which
+// is O(0.1–1) of that scale): the three lowest are the rigid-body modes.
+constexpr int kRigidPerFamily = 3;
 
 FamilyModes Solve(ModeFamily family, const Eigen::MatrixXd& K, const Eigen::MatrixXd& M, double scale) {
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(K, M, Eigen::ComputeEigenvectors | Eigen::Ax_lBx);
@@ -25,9 +28,9 @@ FamilyModes Solve(ModeFamily family, const Eigen::MatrixXd& K, const Eigen::Matr
   f.family = family;
   f.omega2 = solver.eigenvalues();
   f.shapes = solver.eigenvectors();
-  while (f.rigid < f.size() && std::abs(f.omega2(f.rigid)) < kRigidFraction * scale) ++f.rigid;
-  // Rigid-body modes are strain-free exactly; what the solver returns for
-  // them is round-off of the largest ω² (kept for the record).
+  f.rigid = std::min(kRigidPerFamily, f.size());
+  // Rigid-body modes are strain-free exactly; what the FE gives them
+  // (interpolation error and round-off) is kept for the record.
   for (int j = 0; j < f.rigid; ++j) {
     f.rigid_residual = std::max(f.rigid_residual, std::abs(f.omega2(j)) / scale);
     f.omega2(j) = 0.0;

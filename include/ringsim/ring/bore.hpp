@@ -4,9 +4,11 @@
 // fitted state, so a uniform outward load q_0 (elastic pressure p_e·b plus
 // gas behind the ring) is balanced by a uniform bore reaction in a round bore.
 // In a bore R_0 + Δ(φ) the ring bends (in-plane FE stiffness K) to follow it
-// where q_0 suffices and lifts off elsewhere: a unilateral contact at the
-// nodes, w_i ≤ Δ_i, solved by an active set with a stiff penalty spring
-// k_c = penalty_factor · EI/R⁴ per unit length on the contact nodes.
+// where q_0 suffices and lifts off elsewhere: a unilateral contact w_i ≤ Δ_i
+// at the nodes, enforced by stiff penalty springs k_c ℓ_i (k_c =
+// penalty_factor · EI/R⁴ per unit length, ℓ_i the node's arc; the load is
+// lumped the same way, so a round bore gives a round ring), solved by
+// semi-smooth Newton with a line search on the (convex) penalty energy.
 // Closed-ring check: full contact iff q_0 ≥ q_n = a_n EI (n²−1)²/R⁴, the
 // contact pressure being then q_0 − q_n cos nφ.
 #include <Eigen/Dense>
@@ -18,19 +20,18 @@
 namespace ringsim::ring {
 
 struct ConformityOptions {
-  double penalty_factor = 1e6;  ///< k_c / (EI/R⁴) [-]; penetration ≈ q_0/k_c
-  int max_iterations = 100;     ///< active-set iterations [-]
+  double penalty_factor = 1e7;  ///< k_c / (EI/R⁴) [-]; penetration ≈ q_0/k_c
+  int max_iterations = 100;     ///< Newton iterations [-]
   bool IsValid(std::string* why) const;
 };
 
 struct ConformityResult {
-  Eigen::VectorXd in_plane;           ///< nodal (w, w', v, v') of the conformed ring
-  std::vector<double> node_phi_rad;   ///< node angles
-  std::vector<double> contact_N_m;    ///< bore reaction per unit length at each node (≥ 0)
-  std::vector<bool> in_contact;       ///< node touches the bore
-  int iterations = 0;
+  Eigen::VectorXd in_plane;             ///< nodal (w, w', v, v') of the conformed ring
+  std::vector<double> node_phi_rad;     ///< node angles [rad]
+  std::vector<double> contact_N_m;      ///< bore reaction per unit length at each node (≥ 0) [N/m]
+  double contact_fraction = 0.0;        ///< share of nodes touching the bore
+  int iterations = 0;                   ///< Newton iterations
   bool converged = false;
-  double contact_fraction() const;    ///< share of nodes in contact
 };
 
 /// The ring pressed outward by `load_N_m` into the bore `bore`.

@@ -3,9 +3,9 @@
 // with Eigen's GeneralizedSelfAdjointEigenSolver (dense). Mode shapes are
 // mass-normalised (φᵀ M φ = 1, units m/√kg). Rigid-body modes (3 per family,
 // split or closed: in plane two translations and the rotation; out of plane
-// the axial translation and two tilts) are those with ω² below
-// 1e-6 × the family's frequency scale EI/(ρAR⁴); they come first, with
-// ω = 0 exactly (the solver's round-off is kept in rigid_residual).
+// the axial translation and two tilts) are the three lowest of each family;
+// they get ω = 0 exactly (what the FE gave them, O(h⁴) of EI/(ρAR⁴) since
+// cubics in φ only approximate cos φ, sin φ, is kept in rigid_residual).
 #include <Eigen/Dense>
 
 #include "ringsim/ring/ring_model.hpp"
