@@ -98,6 +98,14 @@ bool Problem::IsValid(std::string* why) const {
   if (!Section("ring.profile", why,
                [&](std::string* w) { return ring.profile.IsValid(ring.face_width_m, w); }))
     return false;
+  if (!Section("ring.structure", why, [&](std::string* w) {
+        // The gap is measured along the bore; keep it well inside the circumference.
+        if (!ring.structure.IsValid(w)) return false;
+        return ring.structure.gap_at_bore_m < 0.25 * M_PI * engine.bore_m ||
+               validation::RejectField(w, "gap_at_bore_m", ring.structure.gap_at_bore_m,
+                                       "must be < a quarter of the bore circumference");
+      }))
+    return false;
   if (!Section("liner", why, [&](std::string* w) { return LinerIsValid(liner, w); })) return false;
   if (!Section("oil", why, [&](std::string* w) { return oil.IsValid(w); })) return false;
   if (!Section("contact", why, [&](std::string* w) { return contact.IsValid(w); })) return false;

@@ -13,6 +13,7 @@
 #include "ringsim/common/input_error.hpp"
 #include "ringsim/io/csv_table.hpp"
 #include "ringsim/io/enum_names.hpp"
+#include "ring_structure_section.hpp"
 #include "toml_section.hpp"
 
 namespace ringsim::io {
@@ -194,8 +195,8 @@ void ReadBelowRing(const Section& b, const std::string& base_dir, engine::BelowR
 
 void ReadRing(const Section& r, cycle::RingSpec* ring) {
   r.CheckKeys({"face_width_mm", "radial_width_mm", "youngs_modulus_GPa", "poisson_ratio",
-               "density_kg_m3", "tangential_tension_N"},
-              {"profile"});
+               "density_kg_m3", "tangential_tension_N", "model"},
+              {"profile", "structure"});
   r.RequireSi("face_width_mm", detail::kMilli, detail::kPositive, &ring->face_width_m);
   r.ReadSi("radial_width_mm", detail::kMilli, detail::kPositive, &ring->radial_width_m);
   r.ReadSi("youngs_modulus_GPa", detail::kGiga, detail::kPositive, &ring->youngs_modulus_Pa);
@@ -411,6 +412,7 @@ cycle::Problem ParseProblem(std::string_view toml_text, const std::string& file_
   ReadRing(ring, &p.ring);
   ReadProfile(ring.Sub("profile"), p.ring.face_width_m, base_dir, &p.ring.profile,
               &p.data_files.profile_table);
+  detail::ReadRingStructure(ring, &p.ring.structure);
   ReadLiner(top.Sub("liner"), &p.liner, &p.contact);
   p.contact.ring_modulus_Pa = p.ring.youngs_modulus_Pa;
   p.contact.ring_poisson = p.ring.poisson_ratio;

@@ -149,6 +149,7 @@ std::string ToToml(const cycle::Problem& p, const std::string& relative_to) {
   w.Si("poisson_ratio", p.ring.poisson_ratio, kSame);
   w.Si("density_kg_m3", p.ring.density_kg_m3, kSame);
   w.Si("tangential_tension_N", p.ring.tangential_tension_N, kSame);
+  w.Enum("model", p.ring.structure.model);
 
   w.Section("ring.profile");
   const auto& pr = p.ring.profile;
@@ -170,6 +171,17 @@ std::string ToToml(const cycle::Problem& p, const std::string& relative_to) {
       w.SiArray("bernstein_um", pr.bernstein_m, kMicro);
       break;
   }
+
+  w.Section("ring.structure");
+  const auto& st = p.ring.structure;
+  w.Int("elements", st.elements);
+  w.Int("in_plane_modes", st.in_plane_modes);
+  w.Int("out_of_plane_modes", st.out_of_plane_modes);
+  w.Si("damping_ratio", st.damping_ratio, kSame);
+  w.Si("gap_at_bore_mm", st.gap_at_bore_m, kMilli);
+  w.Enum("integrator", st.integrator);
+  w.SiArray("bore_cos_um", st.bore.cos_m, kMicro);
+  w.SiArray("bore_sin_um", st.bore.sin_m, kMicro);
 
   w.Section("liner");
   w.Si("temperature_tdc_C", p.liner.temperature_tdc_K, kCelsius);

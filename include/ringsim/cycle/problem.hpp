@@ -10,6 +10,7 @@
 #include "ringsim/film/profile.hpp"
 #include "ringsim/lubricant/lubricant.hpp"
 #include "ringsim/reynolds/options.hpp"
+#include "ringsim/ring/structure_spec.hpp"
 
 namespace ringsim::cycle {
 
@@ -30,6 +31,7 @@ struct RingSpec {
   double density_kg_m3 = 7850.0;       ///< ρ [kg/m³] (seed Table 1, SPEC §10 erratum)
   double tangential_tension_N = 12.0;  ///< F_t [N] (Goetze/ISO 6621)
   film::ProfileSpec profile;
+  ring::RingStructureSpec structure;   ///< [ring] model and [ring.structure] (SPEC §6)
 };
 
 struct LinerSpec {

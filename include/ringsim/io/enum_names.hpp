@@ -14,6 +14,7 @@
 #include "ringsim/film/profile.hpp"
 #include "ringsim/lubricant/lubricant.hpp"
 #include "ringsim/reynolds/options.hpp"
+#include "ringsim/ring/structure_spec.hpp"
 
 namespace ringsim::io {
 
@@ -107,6 +108,18 @@ struct EnumNames<CycleMode> {
   using E = CycleMode;
   static constexpr std::array<EnumEntry<E>, 2> entries{
       {{E::kTransient, "transient"}, {E::kQuasiStatic, "quasi_static"}}};
+};
+
+template <>
+struct EnumNames<ring::RingModel> {
+  using E = ring::RingModel;
+  static constexpr std::array<EnumEntry<E>, 2> entries{{{E::kRigid, "rigid"}, {E::kElastic, "elastic"}}};
+};
+template <>
+struct EnumNames<ring::RingIntegrator> {
+  using E = ring::RingIntegrator;
+  static constexpr std::array<EnumEntry<E>, 2> entries{
+      {{E::kNewmark, "newmark"}, {E::kQuasiStatic, "quasi_static"}}};
 };
 
 /// The file name of an enumerator ("" for a value outside the table).

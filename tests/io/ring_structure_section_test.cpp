@@ -1,0 +1,94 @@
+// [ring] model and [ring.structure]: values reach ring::RingStructureSpec in
+// SI units, and bad values are file:line: key: reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "io_test_util.hpp"
+#include "ringsim/io/problem_loader.hpp"
+
+namespace ringsim::io {
+namespace {
+
+using testing::ExpectInputError;
+using testing::kDataDir;
+using testing::kMinimal;
+using testing::Replace;
+
+// kMinimal with `model` in [ring] and a [ring.structure] table appended
+// (its header on line 15, its keys from line 16).
+std::string WithStructure(const std::string& keys, const std::string& model = "") {
+  std::string text = model.empty() ? kMinimal : Replace(kMinimal, "tangential_tension_N = 12\n",
+                                                        "tangential_tension_N = 12\nmodel = " + model + "\n");
+  return text + "[ring.structure]\n" + keys;
+}
+
+void ExpectRejected(const std::string& text, int line, std::initializer_list<std::string> parts) {
+  ExpectInputError([&] { ParseProblem(text, "bad.toml", kDataDir); }, line, parts);
+}
+
+TEST(RingStructureSection, DefaultsAreTheStructDefaults) {
+  const auto p = ParseProblem(kMinimal, "ok.toml", kDataDir);
+  const ring::RingStructureSpec d;
+  EXPECT_EQ(p.ring.structure.model, ring::RingModel::kRigid);
+  EXPECT_EQ(p.ring.structure.elements, d.elements);
+  EXPECT_EQ(p.ring.structure.gap_at_bore_m, 0.15e-3);
+  EXPECT_TRUE(p.ring.structure.bore.Round());
+}
+
+TEST(RingStructureSection, ReadsEveryKeyInSi) {
+  const auto p = ParseProblem(WithStructure("elements = 96\nin_plane_modes = 12\nout_of_plane_modes = 8\n"
+                                            "damping_ratio = 0.05\ngap_at_bore_mm = 0.2\n"
+                                            "integrator = \"quasi_static\"\nbore_cos_um = [5, -2]\n"
+                                            "bore_sin_um = [0, 0, 1.5]\n",
+                                            "\"elastic\""),
+                              "ok.toml", kDataDir);
+  const auto& s = p.ring.structure;
+  EXPECT_EQ(s.model, ring::RingModel::kElastic);
+  EXPECT_EQ(s.elements, 96);
+  EXPECT_EQ(s.in_plane_modes, 12);
+  EXPECT_EQ(s.out_of_plane_modes, 8);
+  EXPECT_EQ(s.damping_ratio, 0.05);
+  EXPECT_EQ(s.gap_at_bore_m, 0.2e-3);
+  EXPECT_EQ(s.integrator, ring::RingIntegrator::kQuasiStatic);
+  ASSERT_EQ(s.bore.cos_m.size(), 2u);
+  EXPECT_EQ(s.bore.cos_m[0], 5e-6);
+  EXPECT_EQ(s.bore.cos_m[1], -2e-6);
+  ASSERT_EQ(s.bore.sin_m.size(), 3u);
+  EXPECT_EQ(s.bore.sin_m[2], 1.5e-6);
+  // a_2 cos 2φ + a_3 cos 3φ + b_4 sin 4φ at φ = 0.3
+  EXPECT_DOUBLE_EQ(s.bore.Deviation_m(0.3), 5e-6 * std::cos(0.6) - 2e-6 * std::cos(0.9) + 1.5e-6 * std::sin(1.2));
+}
+
+TEST(RingStructureSection, WrittenBackTheSame) {
+  const auto a = ParseProblem(WithStructure("elements = 48\ndamping_ratio = 0.01\nbore_cos_um = [3]\n", "\"elastic\""),
+                              "ok.toml", kDataDir);
+  const auto b = ParseProblem(ToToml(a), "back.toml", kDataDir);
+  EXPECT_EQ(b.ring.structure.model, ring::RingModel::kElastic);
+  EXPECT_EQ(b.ring.structure.elements, 48);
+  EXPECT_EQ(b.ring.structure.damping_ratio, 0.01);
+  EXPECT_EQ(b.ring.structure.bore.cos_m, a.ring.structure.bore.cos_m);
+}
+
+TEST(RingStructureSection, BadValuesNameFileLineAndKey) {
+  ExpectRejected(Replace(kMinimal, "tangential_tension_N = 12\n", "tangential_tension_N = 12\nmodel = \"floppy\"\n"),
+                 10, {"bad.toml:10: ring.model: unknown value \"floppy\"; allowed values are \"rigid\", \"elastic\""});
+  ExpectRejected(WithStructure("elements = 8\n"), 16, {"bad.toml:16: ring.structure.elements", ">= 12"});
+  ExpectRejected(WithStructure("elements = 72.5\n"), 16, {"bad.toml:16: ring.structure.elements"});
+  ExpectRejected(WithStructure("damping_ratio = 1\n"), 16, {"bad.toml:16: ring.structure.damping_ratio", "[0, 1)"});
+  ExpectRejected(WithStructure("gap_at_bore_mm = 0\n"), 16, {"bad.toml:16: ring.structure.gap_at_bore_mm"});
+  ExpectRejected(WithStructure("integrator = \"euler\"\n"), 16,
+                 {"bad.toml:16: ring.structure.integrator: unknown value \"euler\"; allowed values are \"newmark\", "
+                  "\"quasi_static\""});
+  ExpectRejected(WithStructure("bore_cos_um = [1, 2, 3, 4, 5, 6, 7, 8]\n"), 16,
+                 {"bad.toml:16: ring.structure.bore_cos_um", "at most 7"});
+  ExpectRejected(WithStructure("bore_sin_um = [1, \"x\"]\n"), 16, {"bad.toml:16: ring.structure.bore_sin_um[1]"});
+  ExpectRejected(WithStructure("elements = 40\nbore_cos_um = [0, 0, 0, 0, 0, 1]\n"), 16,
+                 {"bad.toml:16: ring.structure.elements", "the bore orders up to 7 need elements >= 56"});
+  ExpectRejected(WithStructure("in_plane_modes = 100\nelements = 72\n"), 16,
+                 {"bad.toml:16: ring.structure.in_plane_modes", "100 must be <= elements = 72"});
+  ExpectRejected(WithStructure("modes = 3\n"), 16, {"bad.toml:16: ring.structure.modes: unknown key"});
+}
+
+}  // namespace
+}  // namespace ringsim::io
