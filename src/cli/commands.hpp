@@ -78,4 +78,12 @@ struct SectionArgs {
 };
 int RunSection(const SectionArgs& args);
 
+/// `ringsim modes`: frequencies and mode shapes of the split ring ([ring.structure]).
+struct ModesArgs {
+  std::string problem;
+  std::string out_dir;  ///< "" → out/<problem name>_modes
+  bool json = false;
+};
+int RunModes(const ModesArgs& args);
+
 }  // namespace ringsim::cli

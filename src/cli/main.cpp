@@ -72,7 +72,14 @@ int main(int argc, char** argv) {
   sweep->add_flag("--json", swp.json, "Print a JSON summary on stdout");
   sweep->add_flag("-q,--quiet", swp.quiet, "No progress on stderr");
 
+  ringsim::cli::ModesArgs mod;
+  auto* modes = app.add_subcommand("modes", "Natural frequencies and mode shapes of the split ring ([ring.structure]); write modes.csv, modes.json");
+  modes->add_option("problem", mod.problem, "Problem file (TOML); [ring.structure] optional (defaults)")->required();
+  modes->add_option("-o,--output", mod.out_dir, "Output folder (default out/<problem name>_modes)");
+  modes->add_flag("--json", mod.json, "Print modes.json on stdout");
+
   CLI11_PARSE(app, argc, argv);
+  if (modes->parsed()) return ringsim::cli::RunModes(mod);
   if (sweep->parsed()) return ringsim::cli::RunSweep(swp);
   if (section->parsed()) return ringsim::cli::RunSection(sec);
   if (calibrate->parsed()) return ringsim::cli::RunCalibrate(cal);
