@@ -1,0 +1,56 @@
+// The elastic ring facade: model → modes → basis at the columns → integrator.
+#include "ringsim/ring/elastic_ring.hpp"
+
+#include <stdexcept>
+
+namespace ringsim::ring {
+namespace {
+
+RingFeModel Assemble(const SectionProperties& section, const RingStructureSpec& spec, double bore_m) {
+  std::string why;
+  if (!spec.IsValid(&why)) throw std::invalid_argument("ring structure: " + why);
+  return AssembleRing(section, SplitRingGeometry(spec.gap_at_bore_m, bore_m, spec.elements));
+}
+
+}  // namespace
+
+ElasticRing::ElasticRing(const SectionProperties& section, const RingStructureSpec& spec, double bore_m,
+                         std::vector<double> columns_rad, double dt_s)
+    : model_(Assemble(section, spec, bore_m)),
+      modes_(ComputeModes(model_)),
+      basis_(modes_, spec.in_plane_modes, spec.out_of_plane_modes, std::move(columns_rad)),
+      integrator_(basis_.omega_rad_s(), spec.damping_ratio, spec.integrator),
+      bore_(spec.bore) {
+  integrator_.SetTimeStep(dt_s);
+}
+
+RingWorkspace ElasticRing::MakeWorkspace() const {
+  RingWorkspace ws;
+  ws.committed.Resize(basis_.size());
+  ws.trial.Resize(basis_.size());
+  ws.force.setZero(basis_.size());
+  ws.w.setZero(basis_.columns());
+  ws.v.setZero(basis_.columns());
+  ws.u.setZero(basis_.columns());
+  ws.beta.setZero(basis_.columns());
+  return ws;
+}
+
+void ElasticRing::Start(const Eigen::VectorXd& q_r, const Eigen::VectorXd& q_t, const Eigen::VectorXd& q_a,
+                        const Eigen::VectorXd& m_t, RingWorkspace* ws) const {
+  basis_.Project(q_r, q_t, q_a, m_t, &ws->force);
+  ws->committed.q.setZero();
+  ws->committed.qd.setZero();
+  integrator_.Start(ws->force, &ws->committed);
+  ws->trial = ws->committed;
+  basis_.Reconstruct(ws->committed.q, &ws->w, &ws->v, &ws->u, &ws->beta);
+}
+
+void ElasticRing::TrialStep(const Eigen::VectorXd& q_r, const Eigen::VectorXd& q_t, const Eigen::VectorXd& q_a,
+                            const Eigen::VectorXd& m_t, RingWorkspace* ws) const {
+  basis_.Project(q_r, q_t, q_a, m_t, &ws->force);
+  integrator_.Step(ws->committed, ws->force, &ws->trial);
+  basis_.Reconstruct(ws->trial.q, &ws->w, &ws->v, &ws->u, &ws->beta);
+}
+
+}  // namespace ringsim::ring
