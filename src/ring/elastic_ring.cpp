@@ -39,7 +39,9 @@ RingWorkspace ElasticRing::MakeWorkspace() const {
 void ElasticRing::Start(const Eigen::VectorXd& q_r, const Eigen::VectorXd& q_t, const Eigen::VectorXd& q_a,
                         const Eigen::VectorXd& m_t, RingWorkspace* ws) const {
   basis_.Project(q_r, q_t, q_a, m_t, &ws->force);
-  ws->committed.q.setZero();
+  // At rest in static equilibrium: a cycle started this way does not ring.
+  const Eigen::VectorXd& w = basis_.omega_rad_s();
+  for (int j = 0; j < basis_.size(); ++j) ws->committed.q(j) = w(j) > 0.0 ? ws->force(j) / (w(j) * w(j)) : 0.0;
   ws->committed.qd.setZero();
   integrator_.Start(ws->force, &ws->committed);
   ws->trial = ws->committed;

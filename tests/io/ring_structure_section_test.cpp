@@ -90,5 +90,21 @@ TEST(RingStructureSection, BadValuesNameFileLineAndKey) {
   ExpectRejected(WithStructure("modes = 3\n"), 16, {"bad.toml:16: ring.structure.modes: unknown key"});
 }
 
+TEST(RingStructureSection, ProblemIsValidChecksTheGapAgainstTheBore) {
+  cycle::Problem p = ParseProblem(kMinimal, "ok.toml", kDataDir);
+  std::string why;
+  ASSERT_TRUE(p.IsValid(&why)) << why;
+  p.engine.bore_m = 0.02;
+  p.ring.structure.gap_at_bore_m = 0.02;  // a quarter of the circumference is 15.7 mm
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_NE(why.find("ring.structure: gap_at_bore_m = 0.02: must be < a quarter of the bore circumference"),
+            std::string::npos)
+      << why;
+  p.ring.structure.gap_at_bore_m = 1e-4;
+  p.ring.structure.elements = 3;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_NE(why.find("ring.structure: elements = 3"), std::string::npos) << why;
+}
+
 }  // namespace
 }  // namespace ringsim::io

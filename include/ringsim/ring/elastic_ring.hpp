@@ -56,8 +56,8 @@ class ElasticRing {
   const BoreShape& bore() const { return bore_; }
 
   RingWorkspace MakeWorkspace() const;
-  /// Puts the ring at rest under the loads (quasi-static: the static
-  /// deflection; Newmark: ζ = ζ̇ = 0 and ζ̈ from the loads) as committed state.
+  /// Puts the ring at rest in static equilibrium under the loads
+  /// (ζ = Q/ω², ζ̇ = 0, ζ̈ = 0) as the committed state, fields at the columns.
   void Start(const Eigen::VectorXd& q_r, const Eigen::VectorXd& q_t, const Eigen::VectorXd& q_a,
              const Eigen::VectorXd& m_t, RingWorkspace* ws) const;
   /// One step from ws->committed under the loads at t + Δt into ws->trial,
