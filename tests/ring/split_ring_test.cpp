@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "ring_test_util.hpp"
+#include "ringsim/ring/static_response.hpp"
 #include "tolerance.hpp"
 
 namespace ringsim::ring {
@@ -160,6 +161,38 @@ TEST(SplitRing, AgreesWithAnIndependentRitzSolutionOfTheFreeFreeArc) {
       EXPECT_REL_NEAR(fe[j], ritz[j], 1e-5) << "mode " << j;
     }
   }
+}
+
+TEST(SplitRing, UniformPressureOpensTheGapByTheClosedForm) {
+  // Curved-beam theory of the split ring (unit-load method): a uniform
+  // outward load q gives M(ψ) = qR²(1 − cos ψ) from a free end, and the ends
+  // move apart along the tangent by δ = ∫ M R(1 − cos ψ)/(EI) R dψ = 3π q R⁴/EI
+  // (inextensible) — the piston-ring relation F_t = EI m/(3πR³), q = F_t/R.
+  const double q = 270.0;
+  DistributedLoad load;
+  load.radial_N_m = [q](double) { return q; };
+  auto opening = [&](const SectionProperties& s, int elements, double gap_m = kGap_m) {
+    const RingFeModel model = AssembleRing(s, SplitRingGeometry(gap_m, kBore_m, elements));
+    const StaticResponse r = StaticDeflection(model, ComputeModes(model), load);
+    const RingGeometry& g = model.geometry;
+    return EvaluateField(g, r.in_plane, g.start_rad()).second -
+           EvaluateField(g, r.in_plane, g.start_rad() + g.span_rad()).second;
+  };
+  const SectionProperties seed = SeedSection();
+  const double closed = 3.0 * M_PI * q * std::pow(seed.radius_m, 4) / (seed.youngs_modulus_Pa * seed.in_plane_inertia_m4);
+  // With the membrane term ∫N n/(EA) ds, N = qR(1 − cos ψ), n = −cos ψ: the
+  // factor 1 + I/(3AR²). A vanishing cut (1e-7 m) isolates it; the real gap
+  // adds its O(g) share (the arc's missing load: a net force qRg, balanced
+  // by the ring's inertia in the free–free static problem).
+  const double stretch = 1.0 + seed.in_plane_inertia_m4 / (3.0 * seed.area_m2 * seed.radius_m * seed.radius_m);
+  const double thin_cut = opening(seed, 72, 1e-7);
+  const double at72 = opening(seed, 72), at96 = opening(seed, 96);
+  std::printf("gap opening under %.0f N/m: 3πqR⁴/EI = %.6e m; FE, 1e-7 m cut: %+.3e (closed form with stretch %+.3e); "
+              "0.15 mm gap: %+.3e (72 el), %+.3e (96 el)\n",
+              q, closed, thin_cut / closed - 1, stretch - 1, at72 / closed - 1, at96 / closed - 1);
+  EXPECT_REL_NEAR(thin_cut, closed * stretch, 2e-5);
+  EXPECT_REL_NEAR(at72, closed, 2e-3);
+  EXPECT_REL_NEAR(at72, at96, 1e-5);
 }
 
 TEST(SplitRing, InterlacesWithTheClosedRing) {
