@@ -98,7 +98,7 @@ TEST(SweepSection, BadSections) {
   ExpectError("[[sweep.point]]\nset = { \"ring.no_such_key\" = 1 }\n",
               "s.toml:17: sweep.point[1].set.ring.no_such_key: 1: unknown key in [ring]; allowed keys are "
               "face_width_mm, radial_width_mm, youngs_modulus_GPa, poisson_ratio, density_kg_m3, "
-              "tangential_tension_N (and the sections profile)");
+              "tangential_tension_N, model (and the sections profile, structure)");
 }
 
 }  // namespace
