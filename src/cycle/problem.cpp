@@ -156,6 +156,19 @@ bool Problem::IsValid(std::string* why) const {
   if (!Section("ring.profile", why,
                [&](std::string* w) { return ring.profile.IsValid(ring.face_width_m, w); }))
     return false;
+  if (!Section("ring.structure", why, [&](std::string* w) {
+        if (!ring.structure.IsValid(w)) return false;
+        // At least 8 elements per wavelength of the highest bore order keeps
+        // the Hermite interpolation of cos nφ below ~1e-4 relative.
+        int highest = 0;
+        for (int n : bore.orders) highest = std::max(highest, n);
+        const int needed = std::max(12, 8 * highest);
+        return ring.structure.model != ring::RingModel::kElastic || ring.structure.elements >= needed ||
+               validation::RejectField(w, "elements", ring.structure.elements,
+                                       "must be >= " + std::to_string(needed) + " (8 per wave of bore order " +
+                                           std::to_string(highest) + ")");
+      }))
+    return false;
   if (!Section("liner", why, [&](std::string* w) { return LinerIsValid(liner, w); })) return false;
   if (!Section("oil", why, [&](std::string* w) { return oil.IsValid(w); })) return false;
   if (!Section("contact", why, [&](std::string* w) { return contact.IsValid(w); })) return false;
@@ -171,6 +184,10 @@ bool Problem::IsValid(std::string* why) const {
   if (!(ring.gap_width_m < 0.5 * std::numbers::pi * engine.bore_m))
     return validation::Reject(why, "ring: gap_width_m = " + validation::FormatNumber(ring.gap_width_m) +
                                        " must be less than half the bore circumference");
+  // The elastic split ring: keep the gap well inside the circumference.
+  if (ring.structure.model == ring::RingModel::kElastic && !(ring.gap_width_m < 0.25 * std::numbers::pi * engine.bore_m))
+    return validation::Reject(why, "ring: gap_width_m = " + validation::FormatNumber(ring.gap_width_m) +
+                                       " must be less than a quarter of the bore circumference (elastic ring)");
   if (!Section("solver", why, [&](std::string* w) { return film.IsValid(w); })) return false;
   if (film.dimension == FilmDimension::k2D && reynolds.inlet == reynolds::Inlet::kStarved)
     return validation::Reject(why, "solver: the starved inlet is 1D only for now (conjunction = \"1d\")");

@@ -12,6 +12,7 @@
 #include "ringsim/lubricant/lubricant.hpp"
 #include "ringsim/reynolds/options.hpp"
 #include "ringsim/reynolds/reynolds2d.hpp"
+#include "ringsim/ring/structure_spec.hpp"
 
 namespace ringsim::cycle {
 
@@ -33,8 +34,9 @@ struct RingSpec {
   double tangential_tension_N = 12.0;  ///< F_t [N] (Goetze/ISO 6621)
   /// Closed gap arc at the bore [m] (SPEC §6: 0.1–0.2 mm); in the 2D film
   /// the gap sector is open to the gas (seed Eq. 35).
-  double gap_width_m = 0.2e-3;
+  double gap_width_m = 0.15e-3;
   film::ProfileSpec profile;
+  ring::RingStructureSpec structure;   ///< [ring] model and [ring.structure] (SPEC §6)
 };
 
 /// Bore shape (SPEC §6): R_b(φ) = R_0 + Σ_n (a_n cos nφ + b_n sin nφ),

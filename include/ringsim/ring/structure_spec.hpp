@@ -1,0 +1,44 @@
+#pragma once
+// How the ring's structure is modelled: rigid (the seed's "rigid ring") or
+// an elastic split ring reduced to its modes (SPEC §6). Read from [ring]
+// model and [ring.structure] (docs/formats.md); SI units inside.
+#include <string>
+#include <vector>
+
+namespace ringsim::ring {
+
+/// [ring] model: the ring as one rigid body (h_m only), or elastic (modes).
+enum class RingModel { kRigid, kElastic };
+
+/// How the modal coordinates follow the loads through the cycle.
+enum class RingIntegrator {
+  kNewmark,     ///< Newmark average acceleration, unconditionally stable
+  kQuasiStatic  ///< stiffness only: ζ = Q/ω² for every flexible mode
+};
+
+/// Bore distortion R_b(φ) = R_0 + Σ_n (a_n cos nφ + b_n sin nφ), n = 2, 3, …
+/// (SPEC §6), φ from the ring gap centre. Element i of each array is order
+/// n = i + 2; the arrays may have different lengths (missing terms are 0).
+struct BoreShape {
+  std::vector<double> cos_m;  ///< a_2, a_3, … [m]
+  std::vector<double> sin_m;  ///< b_2, b_3, … [m]
+  /// R_b(φ) − R_0 [m].
+  double Deviation_m(double phi_rad) const;
+  bool Round() const;
+  bool IsValid(std::string* why) const;
+};
+
+struct RingStructureSpec {
+  RingModel model = RingModel::kRigid;     ///< [ring] model
+  int elements = 72;                       ///< curved-beam elements over the arc [-]
+  int in_plane_modes = 10;                 ///< flexible in-plane modes kept for the cycle [-]
+  int out_of_plane_modes = 10;             ///< flexible out-of-plane modes kept for the cycle [-]
+  double damping_ratio = 0.02;             ///< modal damping ratio ζ of every kept mode [-]
+  RingIntegrator integrator = RingIntegrator::kNewmark;
+  // The gap ([ring] gap_width_mm) and the bore shape ([bore]) belong to the
+  // whole problem (the 2D film uses them too): cycle::RingSpec::gap_width_m,
+  // cycle::BoreSpec.
+  bool IsValid(std::string* why) const;
+};
+
+}  // namespace ringsim::ring

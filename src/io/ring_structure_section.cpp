@@ -1,0 +1,26 @@
+// [ring] model and [ring.structure]: the elastic ring's model (SPEC §6).
+#include "ring_structure_section.hpp"
+
+#include <algorithm>
+
+namespace ringsim::io::detail {
+
+void ReadRingStructure(const Section& ring, ring::RingStructureSpec* spec) {
+  ring.ReadEnum("model", &spec->model);
+  const Section s = ring.Sub("structure");
+  s.CheckKeys({"elements", "in_plane_modes", "out_of_plane_modes", "damping_ratio", "integrator"});
+  s.ReadInt("elements", 12, &spec->elements);
+  s.ReadInt("in_plane_modes", 0, &spec->in_plane_modes);
+  s.ReadInt("out_of_plane_modes", 0, &spec->out_of_plane_modes);
+  s.ReadSi("damping_ratio", kSame, Range{0.0, 1.0, false, true}, &spec->damping_ratio);
+  s.ReadEnum("integrator", &spec->integrator);
+  // Rules that involve several keys, with the key they are reported at.
+  if (spec->in_plane_modes > spec->elements)
+    s.Fail("in_plane_modes", s.Written("in_plane_modes") + " must be <= elements = " + std::to_string(spec->elements));
+  if (spec->out_of_plane_modes > spec->elements)
+    s.Fail("out_of_plane_modes",
+           s.Written("out_of_plane_modes") + " must be <= elements = " + std::to_string(spec->elements));
+  if (spec->elements > 2000) s.Fail("elements", s.Written("elements") + " must be <= 2000 (dense modal solve)");
+}
+
+}  // namespace ringsim::io::detail
