@@ -15,6 +15,8 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
+# Boost.Random's sobol (header-only) for the UQ studies' Sobol' points.
+find_package(Boost 1.74 REQUIRED)
 # NLopt (design optimisation): Debian ships a C config (NLopt::nlopt) and a
 # C++ one (NLopt::nlopt_cxx, folder cmake/nlopt_cxx) with the same file name;
 # link exactly one, the C++ one when present (DESIGN.md).
@@ -51,7 +53,8 @@ add_library(ringsim_core ${RINGSIM_CORE_SOURCES})
 target_include_directories(ringsim_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(ringsim_core
   PUBLIC Eigen3::Eigen ringsim_warnings
-  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Ceres::ceres ${RINGSIM_NLOPT_TARGET})
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Ceres::ceres ${RINGSIM_NLOPT_TARGET}
+          Boost::headers)
 
 # CHOLMOD (Debian libsuitesparse-dev, which Ceres already pulls in) for the
 # cross-section FE's sparse solve; without it the section module falls back

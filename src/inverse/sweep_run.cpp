@@ -21,7 +21,12 @@ SweepOutcome Summarise(const cycle::CycleResult& r) {
     o.h_min_um[s] = r.strokes[s].h_min_m * 1e6;
     o.oil_flow_max_g_s = std::max(o.oil_flow_max_g_s, r.strokes[s].oil_flow_max_kg_s * 1e3);
   }
-  for (const auto& step : r.steps) o.asperity_load_max_N = std::max(o.asperity_load_max_N, step.asperity_load_N);
+  for (const auto& step : r.steps) {
+    o.asperity_load_max_N = std::max(o.asperity_load_max_N, step.asperity_load_N);
+    o.crank_deg.push_back(step.crank_deg);
+    o.friction_N.push_back(step.friction_N);
+    o.h_min_trace_um.push_back(step.h_min_m * 1e6);
+  }
   return o;
 }
 
@@ -32,6 +37,25 @@ SweepOutcome Failed(const std::string& why) {
 }
 
 }  // namespace
+
+const std::vector<std::string>& SweepOutputNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {"cycle_mean_power_W", "fmep_Pa"};
+    for (const char* s : cycle::kStrokeNames) n.push_back(std::string("h_min_") + s + "_um");
+    n.push_back("asperity_load_max_N");
+    n.push_back("oil_flow_max_g_s");
+    return n;
+  }();
+  return names;
+}
+
+std::vector<double> SweepOutputValues(const SweepOutcome& o) {
+  std::vector<double> v = {o.cycle_mean_power_W, o.fmep_Pa};
+  v.insert(v.end(), o.h_min_um.begin(), o.h_min_um.end());
+  v.push_back(o.asperity_load_max_N);
+  v.push_back(o.oil_flow_max_g_s);
+  return v;
+}
 
 SweepOutcome EvaluateSweepPoint(const io::ProblemDocument& document, const ParameterSet& parameters,
                                 const std::vector<double>& values) {

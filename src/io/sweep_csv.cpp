@@ -4,7 +4,6 @@
 #include <fstream>
 
 #include "ringsim/common/input_error.hpp"
-#include "ringsim/cycle/cycle_result.hpp"
 #include "toml_section.hpp"
 
 namespace ringsim::io {
@@ -27,9 +26,8 @@ std::string Quoted(const std::string& s) {
 std::string SweepCsvHeader(const inverse::SweepStudy& study) {
   std::string h = "index";
   for (const auto& p : study.paths) h += "," + p;
-  h += ",cycle_mean_power_W,fmep_Pa";
-  for (const char* s : cycle::kStrokeNames) h += std::string(",h_min_") + s + "_um";
-  return h + ",asperity_load_max_N,oil_flow_max_g_s,status,message\n";
+  for (const auto& name : inverse::SweepOutputNames()) h += "," + name;
+  return h + ",status,message\n";
 }
 
 std::string SweepCsvRow(const inverse::SweepStudy& study, int index, const inverse::SweepOutcome& o) {
@@ -40,11 +38,7 @@ std::string SweepCsvRow(const inverse::SweepStudy& study, int index, const inver
     if (known) r += detail::FormatNumber(v);
   };
   for (double v : study.points.at(static_cast<std::size_t>(index))) add(v, true);
-  add(o.cycle_mean_power_W, o.ok);
-  add(o.fmep_Pa, o.ok);
-  for (double h : o.h_min_um) add(h, o.ok);
-  add(o.asperity_load_max_N, o.ok);
-  add(o.oil_flow_max_g_s, o.ok);
+  for (double v : inverse::SweepOutputValues(o)) add(v, o.ok);
   r += o.ok ? ",ok," : ",failed,";
   return r + Quoted(o.message) + "\n";
 }

@@ -41,7 +41,17 @@ struct SweepOutcome {
   std::array<double, 4> h_min_um{};  ///< per stroke, cycle::kStrokeNames order
   double asperity_load_max_N = 0.0;
   double oil_flow_max_g_s = 0.0;     ///< max |ṁ| over the cycle
+  /// The periodic cycle's traces (empty when !ok), for the bands of a UQ study.
+  std::vector<double> crank_deg;
+  std::vector<double> friction_N;
+  std::vector<double> h_min_trace_um;
 };
+
+/// The scalar outputs of an outcome, named with their units as in sweep.csv:
+/// cycle_mean_power_W, fmep_Pa, h_min_<stroke>_um, asperity_load_max_N, oil_flow_max_g_s.
+const std::vector<std::string>& SweepOutputNames();
+/// Their values, in SweepOutputNames() order.
+std::vector<double> SweepOutputValues(const SweepOutcome& outcome);
 
 /// Simulates `document` with `parameters` set to `values`.
 SweepOutcome EvaluateSweepPoint(const io::ProblemDocument& document, const ParameterSet& parameters,

@@ -1,0 +1,56 @@
+// The standard normal CDF and its inverse (see inverse/sampling.hpp).
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "ringsim/inverse/sampling.hpp"
+
+namespace ringsim::inverse {
+
+double NormalCdf(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+
+namespace {
+
+// P. J. Acklam's rational approximation of Φ⁻¹ (central region |p − ½| ≤
+// ½ − p_low as a ratio of quintics in q = p − ½ times q; tails in
+// √(−2 ln p)); relative error below 1.15e-9 everywhere.
+double AcklamQuantile(double p) {
+  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                                 1.383577518672690e+02,  -3.066479806614716e+01, 2.506628277459239e+00};
+  static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                                 6.680131188771972e+01,  -1.328068155288572e+01};
+  static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                                 -2.549732539343734e+00, 4.374664141464968e+00,  2.938163982698783e+00};
+  static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                                 3.754408661907416e+00};
+  constexpr double p_low = 0.02425;
+  if (p < p_low) {
+    const double q = std::sqrt(-2.0 * std::log(p));
+    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+           ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+  }
+  if (p > 1.0 - p_low) return -AcklamQuantile(1.0 - p);
+  const double q = p - 0.5;
+  const double r = q * q;
+  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
+}
+
+}  // namespace
+
+double NormalQuantile(double p) {
+  if (!(p > 0.0)) return p == 0.0 ? -std::numeric_limits<double>::infinity() : std::nan("");
+  if (!(p < 1.0)) return p == 1.0 ? std::numeric_limits<double>::infinity() : std::nan("");
+  // Solve in the lower half, where p itself carries full relative precision
+  // (1 − p is exact for p ≥ ½, Sterbenz), and mirror: Φ⁻¹(p) = −Φ⁻¹(1 − p).
+  if (p > 0.5) return -NormalQuantile(1.0 - p);
+  double x = AcklamQuantile(p);
+  // One Halley step on g(x) = Φ(x) − p: with u = g/φ(x) the update is
+  // x − u / (1 + x u / 2); Φ from erfc keeps the residual accurate in the tail.
+  const double e = NormalCdf(x) - p;
+  const double u = e * std::sqrt(2.0 * std::numbers::pi) * std::exp(0.5 * x * x);
+  x -= u / (1.0 + 0.5 * x * u);
+  return x;
+}
+
+}  // namespace ringsim::inverse
