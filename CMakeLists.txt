@@ -71,6 +71,13 @@ endif()
 file(GLOB RINGSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(ringsim ${RINGSIM_CLI_SOURCES})
 target_link_libraries(ringsim PRIVATE ringsim_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+# MPI (optional): `mpirun -n N ringsim uq …` splits the runs across ranks
+# (src/cli/uq_ranks.cpp); without it the program is the same, one process.
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_link_libraries(ringsim PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(ringsim PRIVATE RINGSIM_HAVE_MPI)
+endif()
 
 if(RINGSIM_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,5 @@
 // `ringsim check PROBLEM`: validate a problem file, and its study sections
-// ([calibration], [optimisation], [sweep]) and [section] when it has them, without running anything.
+// ([calibration], [optimisation], [sweep], [uq]) and [section] when it has them, without running anything.
 #include <cstdio>
 #include <string>
 
@@ -11,6 +11,7 @@
 #include "ringsim/io/problem_loader.hpp"
 #include "ringsim/io/section_setup.hpp"
 #include "ringsim/io/sweep_section.hpp"
+#include "ringsim/io/uq_section.hpp"
 
 namespace ringsim::cli {
 
@@ -35,6 +36,12 @@ int RunCheck(const std::string& path, bool quiet) {
       const inverse::SweepStudy study = io::ReadSweepSection(document);
       studies += ", [sweep]: " + std::to_string(study.paths.size()) + " inputs, " +
                  std::to_string(study.points.size()) + " points";
+    }
+    if (document.Has("uq")) {
+      const inverse::UqStudy study = io::ReadUqSection(document);
+      const std::size_t k = study.dimension();
+      const std::size_t runs = static_cast<std::size_t>(study.options.samples) * (study.options.sobol_indices ? k + 2 : 1);
+      studies += ", [uq]: " + std::to_string(k) + " inputs, " + std::to_string(runs) + " runs";
     }
     if (document.Has("section")) {
       const io::SectionSetup setup = io::ReadSectionSetup(document, problem);

@@ -53,6 +53,17 @@ struct SweepArgs {
 };
 int RunSweep(const SweepArgs& args);
 
+/// `ringsim uq`: the [uq] uncertainty study of the problem.
+struct UqArgs {
+  std::string problem;
+  std::string out_dir;  ///< "" → out/<problem name>_uq
+  int threads = -1;     ///< < 0: [uq] threads (under mpirun: 1 per rank when [uq] says 0)
+  bool resume = false;  ///< keep the runs of DIR/uq.partial*.jsonl
+  bool json = false;
+  bool quiet = false;
+};
+int RunUq(const UqArgs& args);
+
 /// `ringsim synthesize`: a synthetic friction trace (inverse::SyntheticTrace).
 struct SynthesizeArgs {
   std::string problem;

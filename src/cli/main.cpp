@@ -72,7 +72,17 @@ int main(int argc, char** argv) {
   sweep->add_flag("--json", swp.json, "Print a JSON summary on stdout");
   sweep->add_flag("-q,--quiet", swp.quiet, "No progress on stderr");
 
+  ringsim::cli::UqArgs uqa;
+  auto* uq = app.add_subcommand("uq", "Propagate the [uq] input distributions through the cycle; write uq.json, samples.csv, bands.csv, convergence.csv");
+  uq->add_option("problem", uqa.problem, "Problem file (TOML) with a [uq] section")->required();
+  uq->add_option("-o,--output", uqa.out_dir, "Output folder (default out/<problem name>_uq)");
+  uq->add_option("--threads", uqa.threads, "Threads per process (default: [uq] threads; 0 = all cores)")->check(CLI::NonNegativeNumber);
+  uq->add_flag("--resume", uqa.resume, "Keep the finished runs of <output>/uq.partial*.jsonl");
+  uq->add_flag("--json", uqa.json, "Print uq.json on stdout");
+  uq->add_flag("-q,--quiet", uqa.quiet, "No progress on stderr");
+
   CLI11_PARSE(app, argc, argv);
+  if (uq->parsed()) return ringsim::cli::RunUq(uqa);
   if (sweep->parsed()) return ringsim::cli::RunSweep(swp);
   if (section->parsed()) return ringsim::cli::RunSection(sec);
   if (calibrate->parsed()) return ringsim::cli::RunCalibrate(cal);

@@ -397,7 +397,7 @@ cycle::Problem ParseProblem(std::string_view toml_text, const std::string& file_
   // [sweep] a parameter sweep, [section] the ring cross-section FE; their own loaders read them
   // (io/calibration_section.cpp, io/section_loader.cpp, …).
   top.CheckKeys({"format", "name"}, {"engine", "cylinder_pressure", "below_ring", "ring", "liner",
-                                     "contact", "oil", "solver", "calibration", "optimisation", "section", "sweep"});
+                                     "contact", "oil", "solver", "calibration", "optimisation", "section", "sweep", "uq"});
 
   cycle::Problem p;
   p.source_file = file_label;

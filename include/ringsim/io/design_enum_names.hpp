@@ -1,9 +1,10 @@
 #pragma once
-// File names of the study-section enums ([optimisation], [calibration]), in the one table of
+// File names of the study-section enums ([optimisation], [calibration], [uq]), in the one table of
 // io/enum_names.hpp (kept in its own header so the design study adds to the
 // table without editing it).
 #include "ringsim/inverse/calibration.hpp"
 #include "ringsim/inverse/design_study.hpp"
+#include "ringsim/inverse/uq.hpp"
 #include "ringsim/io/enum_names.hpp"
 
 namespace ringsim::io {
@@ -50,6 +51,24 @@ struct EnumNames<inverse::TrustRegion> {
   using E = inverse::TrustRegion;
   static constexpr std::array<EnumEntry<E>, 2> entries{
       {{E::kLevenbergMarquardt, "levenberg_marquardt"}, {E::kDogleg, "dogleg"}}};
+};
+
+// [uq] sampler = …
+template <>
+struct EnumNames<inverse::Sampler> {
+  using E = inverse::Sampler;
+  static constexpr std::array<EnumEntry<E>, 3> entries{
+      {{E::kMonteCarlo, "monte_carlo"}, {E::kLatinHypercube, "latin_hypercube"}, {E::kSobol, "sobol"}}};
+};
+
+// [[uq.input]] distribution = …
+template <>
+struct EnumNames<inverse::DistributionKind> {
+  using E = inverse::DistributionKind;
+  static constexpr std::array<EnumEntry<E>, 4> entries{{{E::kNormal, "normal"},
+                                                        {E::kLognormal, "lognormal"},
+                                                        {E::kUniform, "uniform"},
+                                                        {E::kTriangular, "triangular"}}};
 };
 
 }  // namespace ringsim::io
