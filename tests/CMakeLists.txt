@@ -23,3 +23,12 @@ foreach(module IN LISTS RINGSIM_TEST_MODULES)
   add_dependencies(${target} ringsim)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# `mpirun -n 2 ringsim uq` writes the files of a 1-thread run (issue 8); only
+# when the top level found MPI and built ringsim with it.
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME UqMpi.TwoRanksEqualOneThread
+           COMMAND ${CMAKE_COMMAND} -DRINGSIM=$<TARGET_FILE:ringsim> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                   -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data -DWORK=${CMAKE_CURRENT_BINARY_DIR}/uq_mpi
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/uq_mpi_test.cmake)
+endif()
