@@ -32,7 +32,10 @@ void Estimate(const Rows& f, const std::vector<std::size_t>& use, std::vector<do
   for (std::size_t i = 0; i < f.ab.size(); ++i) {
     double s = 0.0, t = 0.0;
     for (std::size_t j : use) {
-      s += f.b[j] * (f.ab[i][j] - f.a[j]);
+      // f_B centred on the mean: the estimator's expectation is unchanged
+      // (E[f_ABi − f_A] = 0) but its variance loses the mean² term, which
+      // swamps it for outputs whose spread is small beside their level.
+      s += (f.b[j] - mean) * (f.ab[i][j] - f.a[j]);
       t += (f.a[j] - f.ab[i][j]) * (f.a[j] - f.ab[i][j]);
     }
     (*first)[i] = s / n / var;

@@ -150,5 +150,13 @@ TEST(UqCli, BadSectionWritesNothing) {
   fs::remove_all(dir);
 }
 
+TEST(UqCli, CheckCountsTheShippedStudy) {
+  // Five fitted parameters of problems/data/seed_calibration.json and the
+  // crown height; Saltelli's design, 64 · (6 + 2) runs.
+  const auto c = RunCli("check " + std::string(RINGSIM_PROBLEMS_DIR) + "/uq_calibrated.toml");
+  EXPECT_EQ(c.code, 0) << c.out;
+  EXPECT_NE(c.out.find("[uq]: 6 inputs, 512 runs"), std::string::npos) << c.out;
+}
+
 }  // namespace
 }  // namespace ringsim::testing

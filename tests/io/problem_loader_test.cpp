@@ -27,7 +27,7 @@ constexpr const char* kShipped[] = {"seed_engine_1000rpm",       "seed_engine_15
                                     "analytic_parabolic_ring",   "optimise_profile",
                                     "calibrate_seed_engine",     "seed_engine_1500rpm_jfo",
                                     "starved_ring",              "coated_ring_section",
-                                    "sweep_tension_crown"};
+                                    "sweep_tension_crown",       "uq_calibrated"};
 
 class ShippedProblem : public ::testing::TestWithParam<const char*> {};
 

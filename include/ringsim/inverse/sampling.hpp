@@ -48,7 +48,9 @@ UqStatistic Describe(const std::vector<double>& values);
 /// Sobol' indices of one output from Saltelli's design: f_A, f_B (N values
 /// each) and f_AB[i] (N values per input). NaN marks a failed run; a row is
 /// used only when A, B and every A_B^(i) succeeded. First order by Saltelli
-/// et al. (2010) S_i = mean(f_B (f_ABi − f_A)) / V, total by Jansen (1999)
+/// et al. (2010) S_i = mean((f_B − f̄) (f_ABi − f_A)) / V (f̄ the mean of
+/// f_A and f_B: centring leaves the expectation and lowers the variance),
+/// total by Jansen (1999)
 /// S_Ti = mean((f_A − f_ABi)²) / (2V), V the variance of f_A and f_B
 /// together. Intervals: `bootstrap` resamples of the rows (mt19937_64 from
 /// `seed`), percentile interval at `confidence`.
