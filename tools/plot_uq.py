@@ -71,7 +71,7 @@ def main():
 
     if sobol:
         ax = axes[2]
-        names = list(sobol.keys())
+        names = [p for p in summary["paths"] if p in sobol]  # design order (JSON objects are sorted)
         x = range(len(names))
 
         def bars(kind, offset, color):
