@@ -2,7 +2,11 @@
 // interrupted run reproduces the uninterrupted files, a failed sample is a
 // row with its reason, and bad input writes nothing.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -106,6 +110,46 @@ TEST(UqCli, ThreadsAndResumeGiveTheSameFiles) {
   EXPECT_EQ(r.out.find("sample 7 "), std::string::npos) << r.out;
   for (const char* f : kFiles) EXPECT_EQ(Slurp(resumed / f), Slurp(dir / "t1" / f)) << f;
   EXPECT_FALSE(fs::exists(resumed / "uq.partial.jsonl"));
+  fs::remove_all(dir);
+}
+
+TEST(UqCli, ResumeAfterAKillGivesTheUninterruptedFiles) {
+  // 16 base samples, 64 runs (~0.5 s on one thread): killed (SIGKILL, no
+  // chance to tidy up) once a few runs are checkpointed.
+  const fs::path dir = FreshTempDir("uq_kill");
+  const fs::path problem = WriteProblem(dir, Replace(kUq, "samples = 4", "samples = 16"));
+  const auto whole = RunCli("uq " + problem.string() + " -q --threads 1 -o " + (dir / "whole").string());
+  ASSERT_EQ(whole.code, 0) << whole.out;
+
+  const fs::path killed = dir / "killed";
+  const fs::path partial = killed / "uq.partial.jsonl";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl(RINGSIM_CLI_PATH, RINGSIM_CLI_PATH, "uq", problem.c_str(), "-q", "--threads", "1", "-o", killed.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  std::size_t lines = 0;
+  while (lines < 6 && std::chrono::steady_clock::now() < deadline) {
+    const std::string text = Slurp(partial);
+    lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    usleep(1000);
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it was killed";
+  // Nothing that looks like a result; the checkpoint has the finished runs.
+  EXPECT_FALSE(fs::exists(killed / "uq.json"));
+  EXPECT_FALSE(fs::exists(killed / "samples.csv"));
+  ASSERT_GE(lines, 6u);
+
+  const auto r = RunCli("uq " + problem.string() + " --threads 2 --resume -o " + killed.string(), true);
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("resuming: "), std::string::npos) << r.out;
+  for (const char* f : kFiles) EXPECT_EQ(Slurp(killed / f), Slurp(dir / "whole" / f)) << f;
   fs::remove_all(dir);
 }
 
