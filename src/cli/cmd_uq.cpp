@@ -65,7 +65,10 @@ void PrintSummary(const std::string& problem, const std::string& dir, const inve
 int RunUq(const UqArgs& args) {
   const UqRanks ranks;
   const bool root = ranks.rank() == 0;
-  return Guarded([&] {
+  // Set once the todo list is out: from then on the ranks wait for each
+  // other, so a rank that fails must take the others down with it.
+  bool shared = false;
+  const int code = Guarded([&] {
     const io::ProblemDocument document = io::ProblemDocument::Load(args.problem);
     inverse::UqStudy study = io::ReadUqSection(document);
     // Under mpirun the ranks share the cores: one thread each unless told.
@@ -101,6 +104,7 @@ int RunUq(const UqArgs& args) {
     }
     message = ranks.Broadcast(message);
     if (message.empty() || message[0] < 0) return 2;  // rank 0 reported it
+    shared = true;
     std::vector<int> mine;
     for (std::size_t t = 1; t < message.size(); ++t)
       if (static_cast<int>((t - 1) % static_cast<std::size_t>(ranks.size())) == ranks.rank())
@@ -158,6 +162,8 @@ int RunUq(const UqArgs& args) {
     else PrintSummary(args.problem, dir, design, result);
     return 0;
   });
+  if (code != 0 && shared) ranks.Abort(code);
+  return code;
 }
 
 }  // namespace ringsim::cli

@@ -62,4 +62,12 @@ std::string UqRanks::Gather(const std::string& text) const {
 #endif
 }
 
+void UqRanks::Abort(int code) const {
+#ifdef RINGSIM_HAVE_MPI
+  if (mpi_ && size_ > 1) MPI_Abort(MPI_COMM_WORLD, code);
+#else
+  (void)code;
+#endif
+}
+
 }  // namespace ringsim::cli

@@ -22,6 +22,9 @@ class UqRanks {
   std::vector<int> Broadcast(const std::vector<int>& values) const;
   /// Every rank's `text`, concatenated in rank order, on rank 0 ("" elsewhere).
   std::string Gather(const std::string& text) const;
+  /// Ends every rank (MPI_Abort): one rank's failure after the todo list
+  /// went out would leave the others waiting in Gather. No-op with one rank.
+  void Abort(int code) const;
 
  private:
   int rank_ = 0;
