@@ -6,6 +6,16 @@
 
 namespace ringsim::inverse {
 
+bool UqOptions::IsValid(std::string* why) const {
+  const char* broken = nullptr;
+  if (samples < 2) broken = "samples must be >= 2";
+  else if (bootstrap < 10) broken = "bootstrap must be >= 10";
+  else if (!(confidence > 0.0 && confidence < 1.0)) broken = "confidence must be in (0, 1)";
+  else if (threads < 0) broken = "threads must be >= 0 (0 = all cores)";
+  if (broken && why) *why = broken;
+  return !broken;
+}
+
 std::vector<std::string> UqStudy::paths() const {
   std::vector<std::string> out = calibrated.paths;
   for (const auto& in : inputs) out.push_back(in.path);

@@ -97,12 +97,4 @@ double Distribution::Mean() const {
   return std::nan("");
 }
 
-bool UqOptions::IsValid(std::string* why) const {
-  if (samples < 2) return Fail(why, "samples must be >= 2");
-  if (bootstrap < 10) return Fail(why, "bootstrap must be >= 10");
-  if (!(confidence > 0.0 && confidence < 1.0)) return Fail(why, "confidence must be in (0, 1)");
-  if (threads < 0) return Fail(why, "threads must be >= 0 (0 = all cores)");
-  return true;
-}
-
 }  // namespace ringsim::inverse

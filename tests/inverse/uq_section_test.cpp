@@ -113,6 +113,22 @@ TEST(UqSection, BadSections) {
               "u.toml:16: uq.from_calibration: nowhere/calibration.json: cannot read the calibration result");
 }
 
+TEST(UqOptions, RulesNameTheField) {
+  inverse::UqOptions o;
+  std::string why;
+  EXPECT_TRUE(o.IsValid(&why));
+  o.bootstrap = 5;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "bootstrap must be >= 10");
+  o = {};
+  o.threads = -1;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "threads must be >= 0 (0 = all cores)");
+  inverse::Distribution d{inverse::DistributionKind::kTriangular, 0.0, 5.0, 4.0};
+  EXPECT_FALSE(d.IsValid(&why));
+  EXPECT_EQ(why, "mode must be in [lower, upper]");
+}
+
 // A calibration result as `ringsim calibrate` writes it (the keys read).
 const char* kCalibration = R"({
   "parameter_order": ["ring.tangential_tension_N", "t1.phase_deg", "oil.kinematic_viscosity_40C_cSt"],
