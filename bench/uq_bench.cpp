@@ -15,19 +15,19 @@
 
 namespace {
 
-// problems/uq_calibrated.toml without the Sobol' design: 64 samples.
-ringsim::io::ProblemDocument Document() {
+// problems/uq_calibrated.toml, with or without the Sobol' design (64 samples).
+ringsim::io::ProblemDocument Document(bool sobol_indices) {
   const std::string dir = RINGSIM_PROBLEMS_DIR;
   std::ifstream in(dir + "/uq_calibrated.toml");
   std::stringstream s;
   s << in.rdbuf();
   std::string text = s.str();
-  text.replace(text.find("sobol_indices = true"), 20, "sobol_indices = false");
+  if (!sobol_indices) text.replace(text.find("sobol_indices = true"), 20, "sobol_indices = false");
   return ringsim::io::ProblemDocument::FromText(text, "uq_calibrated.toml", dir);
 }
 
 void BM_UqStudy64(benchmark::State& state) {
-  const auto document = Document();
+  const auto document = Document(false);
   const auto study = ringsim::io::ReadUqSection(document);
   const auto design = ringsim::inverse::BuildUqDesign(study);
   ringsim::inverse::SweepStudy runs;
@@ -46,19 +46,23 @@ void BM_UqStudy64(benchmark::State& state) {
 }
 BENCHMARK(BM_UqStudy64)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
+// Arg 0: a base sample (its line carries the friction and film traces);
+// arg 64: a run of block B (outputs only), as are (k + 1)/(k + 2) of a
+// Saltelli design's runs.
 void BM_UqGatherPerSample(benchmark::State& state) {
-  const auto document = Document();
+  const auto document = Document(true);
   const auto design = ringsim::inverse::BuildUqDesign(ringsim::io::ReadUqSection(document));
   ringsim::inverse::SweepStudy one;
   one.paths = design.paths;
   one.points = design.runs;
-  const auto outcome = ringsim::inverse::RunSweep(document, one, {0})[0];
+  const int k = static_cast<int>(state.range(0));
+  const auto outcome = ringsim::inverse::RunSweep(document, one, {k})[static_cast<std::size_t>(k)];
   const std::string header = ringsim::io::UqCheckpointHeader(design);
   for (auto _ : state) {
-    const std::string line = ringsim::io::UqCheckpointLine(design, 0, outcome);
+    const std::string line = ringsim::io::UqCheckpointLine(design, k, outcome);
     benchmark::DoNotOptimize(ringsim::io::ParseUqCheckpoint(header + line, "bench", design).size());
   }
 }
-BENCHMARK(BM_UqGatherPerSample)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_UqGatherPerSample)->Arg(0)->Arg(64)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
