@@ -44,7 +44,9 @@ void BM_UqStudy64(benchmark::State& state) {
   }
   state.counters["samples_per_s"] = benchmark::Counter(samples, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_UqStudy64)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+// Process CPU time: its total over the threads shows the pool adds no work
+// even when the shared machine gives it no second core.
+BENCHMARK(BM_UqStudy64)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kSecond)->MeasureProcessCPUTime()->UseRealTime();
 
 // Arg 0: a base sample (its line carries the friction and film traces);
 // arg 64: a run of block B (outputs only), as are (k + 1)/(k + 2) of a
