@@ -11,8 +11,18 @@
 namespace ringsim::cycle {
 namespace {
 
+/// Δ_j of this solve: the condition's (elastic ring) or the model's (rigid).
+std::span<const double> Offsets(const ConjunctionModel& model, const ConjunctionCondition& c) {
+  if (c.column_offset_m.empty()) return model.column_offset_m();
+  if (static_cast<int>(c.column_offset_m.size()) != model.grid2d().nphi())
+    throw SolverError("2D conjunction: column_offset_m needs one value per column (" +
+                      std::to_string(model.grid2d().nphi()) + "), got " + std::to_string(c.column_offset_m.size()));
+  return c.column_offset_m;
+}
+
 /// h(x_i, φ_j) = h_m + Δ_j + s(x_i) at the nodes and x-faces (SPEC §3).
-void ComposeFilm(const ConjunctionModel& model, double h_min_m, ConjunctionWorkspace& ws) {
+void ComposeFilm(const ConjunctionModel& model, std::span<const double> offset, double h_min_m,
+                 ConjunctionWorkspace& ws) {
   const auto& g = model.grid2d();
   const int nx = g.nx(), nphi = g.nphi();
   const auto& s_node = model.profile_node_m();
@@ -20,7 +30,7 @@ void ComposeFilm(const ConjunctionModel& model, double h_min_m, ConjunctionWorks
   ws.h_node_m.resize(static_cast<std::size_t>(nx) * nphi);
   ws.h_face_m.resize(static_cast<std::size_t>(nx - 1) * nphi);
   for (int j = 0; j < nphi; ++j) {
-    const double base = h_min_m + model.column_offset_m()[j];
+    const double base = h_min_m + offset[j];
     for (int i = 0; i < nx; ++i) ws.h_node_m[j * nx + i] = base + s_node[i];
     for (int f = 0; f + 1 < nx; ++f) ws.h_face_m[j * (nx - 1) + f] = base + s_face[f];
   }
@@ -76,6 +86,7 @@ reynolds::Reynolds1DSummary Solve(const ConjunctionModel& model, const Conjuncti
 ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const ConjunctionCondition& c,
                                          double h_min_m, bool want_slope, ConjunctionWorkspace& ws) {
   const double p_cav = model.problem().reynolds.cavitation_pressure_Pa;
+  const std::span<const double> offset = Offsets(model, c);
   ConjunctionLoads loads;
   double film_slope = 0.0;
   if (want_slope) {
@@ -84,29 +95,31 @@ ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const Co
     // the next warm start read it). Relative step 1e-5: truncation and the
     // solver's 1e-10 residual both stay far below what Newton needs.
     const double dh = 1e-5 * h_min_m;
-    ComposeFilm(model, h_min_m + dh, ws);
+    ComposeFilm(model, offset, h_min_m + dh, ws);
     const auto r = Solve(model, c, ws);
     loads.solves = 2;
     if (r.converged) {
       const double w_plus = MeanFilmLoad(model, ws);
-      ComposeFilm(model, h_min_m, ws);
+      ComposeFilm(model, offset, h_min_m, ws);
       loads.reynolds = Solve(model, c, ws);
       film_slope = (w_plus - MeanFilmLoad(model, ws)) / dh;
     } else {
-      ComposeFilm(model, h_min_m, ws);
+      ComposeFilm(model, offset, h_min_m, ws);
       loads.reynolds = Solve(model, c, ws);
     }
   } else {
-    ComposeFilm(model, h_min_m, ws);
+    ComposeFilm(model, offset, h_min_m, ws);
     loads.reynolds = Solve(model, c, ws);
   }
   ws.last_h_min_m = h_min_m;
   loads.film_N_per_m = MeanFilmLoad(model, ws);
   loads.film_gauge_N_per_m = loads.film_N_per_m - p_cav * model.face_width_m();
   double asperity = 0.0, asperity_slope = 0.0;
+  ws.column_asperity_N_per_m.assign(model.grid2d().nphi(), 0.0);
   for (int j : model.ring_columns()) {
     double a, da;
-    model.face_asperity_load().Evaluate(h_min_m + model.column_offset_m()[j], &a, &da);
+    model.face_asperity_load().Evaluate(h_min_m + offset[j], &a, &da);
+    ws.column_asperity_N_per_m[j] = a;
     asperity += a;
     asperity_slope += da;
   }
@@ -123,12 +136,13 @@ ConjunctionOutputs EvaluateConjunctionOutputs2D(const ConjunctionModel& model, c
   if (!ws.column) ws.column = std::make_unique<ConjunctionWorkspace>();
   ConjunctionWorkspace& col = *ws.column;
   const double h_min = ws.last_h_min_m;
+  const std::span<const double> offset = Offsets(model, c);
   ws.column_min_film_m.resize(g.nphi());
-  for (int j = 0; j < g.nphi(); ++j) ws.column_min_film_m[j] = h_min + model.column_offset_m()[j];
+  for (int j = 0; j < g.nphi(); ++j) ws.column_min_film_m[j] = h_min + offset[j];
   // The column of the minimum film reports the cavitation positions.
   int j_min = model.ring_columns().front();
   for (int j : model.ring_columns())
-    if (model.column_offset_m()[j] < model.column_offset_m()[j_min]) j_min = j;
+    if (offset[j] < offset[j_min]) j_min = j;
 
   ConjunctionOutputs out;
   out.friction_viscous_N_per_m = out.friction_boundary_N_per_m = out.mass_flow_kg_per_m_s = 0.0;

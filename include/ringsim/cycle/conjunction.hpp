@@ -79,6 +79,11 @@ struct ConjunctionCondition {
   /// 0 = flooded. The simulator passes solver.supply_film_um when
   /// inlet = "starved" (a film tracked along the liner can replace it).
   double supply_film_m = 0.0;
+  /// 2D: the film offset Δ_j of each column for this solve [m] (size n_phi,
+  /// ≥ 0 on the ring's columns), replacing the model's rigid-ring bore
+  /// offsets; the elastic ring gives Δ(φ, t) = bore − ring deflection
+  /// (SPEC §3, §6). Empty: ConjunctionModel::column_offset_m().
+  std::span<const double> column_offset_m;
 };
 
 /// Loads per unit circumferential length at one h_m.
@@ -128,6 +133,7 @@ struct ConjunctionWorkspace {
   // x-faces j·(nx−1)+i); the solver state and a column scratch.
   reynolds::Reynolds2DWorkspace reynolds2d;
   std::vector<double> column_load_N_per_m;  ///< 2D: ∫ p dx per column, absolute [N/m]
+  std::vector<double> column_asperity_N_per_m;  ///< 2D: asperity load per column [N/m]
   std::vector<double> column_min_film_m;    ///< 2D: minimum film of each column [m]
   std::unique_ptr<ConjunctionWorkspace> column;  ///< 2D: one column as a 1D conjunction
 };
