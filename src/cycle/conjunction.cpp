@@ -259,9 +259,10 @@ void OilContentPerNode(const ConjunctionModel& model, const ConjunctionWorkspace
                        std::vector<double>& rho_h) {
   const bool jfo = model.problem().reynolds.cavitation == reynolds::Cavitation::kJfo;
   const auto& rho = model.two_d() ? ws.reynolds2d.rho_kg_m3 : ws.reynolds.rho_kg_m3;
+  const auto& theta = model.two_d() ? ws.jfo2d.theta : ws.jfo.theta;
   const int n = model.film_nodes();
   rho_h.resize(n);
-  for (int i = 0; i < n; ++i) rho_h[i] = rho[i] * ws.h_node_m[i] * (jfo ? ws.jfo.theta[i] : 1.0);
+  for (int i = 0; i < n; ++i) rho_h[i] = rho[i] * ws.h_node_m[i] * (jfo ? theta[i] : 1.0);
 }
 
 void RestingOilContent(const ConjunctionModel& model, double h_min_m, double rho, std::vector<double>& rho_h) {

@@ -68,17 +68,54 @@ double MeanFilmLoad(const ConjunctionModel& model, ConjunctionWorkspace& ws) {
   return sum / model.ring_columns().size();
 }
 
+bool Jfo(const ConjunctionModel& model) {
+  return model.problem().reynolds.cavitation == reynolds::Cavitation::kJfo;
+}
+
+/// SPEC §8 starved inlet, column by column: the liner's layer h_s moves at U,
+/// the gap's Couette flux is (U/2) θ h, so the oil enters with θ = 2 h_s / h
+/// at each column's inlet face (as 1D). Empty when flooded.
+void InletFractions(const ConjunctionModel& model, const ConjunctionCondition& c, ConjunctionWorkspace& ws) {
+  ws.inlet_fraction.clear();
+  if (!(c.supply_film_m > 0.0)) return;
+  const auto& g = model.grid2d();
+  const int nx = g.nx();
+  const int in_face = c.sliding_m_s < 0.0 ? nx - 2 : 0;
+  ws.inlet_fraction.resize(g.nphi());
+  for (int j = 0; j < g.nphi(); ++j)
+    ws.inlet_fraction[j] = std::min(1.0, 2.0 * c.supply_film_m / ws.h_face_m[j * (nx - 1) + in_face]);
+}
+
 reynolds::Reynolds1DSummary Solve(const ConjunctionModel& model, const ConjunctionCondition& c,
                                   ConjunctionWorkspace& ws) {
   const auto in = MakeInput(c, ws);
-  const reynolds::Reynolds2DSummary s =
-      reynolds::SolveReynolds2D(model.grid2d(), model.oil(), model.reynolds2d_options(), in, ws.reynolds2d);
+  reynolds::Reynolds2DSummary s;
+  if (Jfo(model)) {
+    // SPEC §5 mass-conserving cavitation in 2D: θ carried in ws.jfo2d.
+    InletFractions(model, c, ws);
+    const reynolds::Jfo2DInput jin{in, ws.inlet_fraction};
+    s = reynolds::SolveJfo2D(model.grid2d(), model.oil(), model.reynolds2d_options(), jin, ws.reynolds2d, ws.jfo2d);
+  } else {
+    s = reynolds::SolveReynolds2D(model.grid2d(), model.oil(), model.reynolds2d_options(), in, ws.reynolds2d);
+  }
   reynolds::Reynolds1DSummary r;
   r.converged = s.converged;
   r.iterations = s.iterations;
   r.change = model.reynolds2d_options().method == reynolds::Method2D::kSor ? s.change : s.residual;
   r.active_nodes = s.active_nodes;
   return r;
+}
+
+/// d(mean film load per unit length)/dh_m of the last converged solve: the
+/// solvers' dW_total/dh_m (one extra linear solve with the final Jacobian)
+/// over the ring's columns' length (the gap columns' pressure is fixed).
+double FilmSlope(const ConjunctionModel& model, const ConjunctionCondition& c, ConjunctionWorkspace& ws) {
+  const auto& g = model.grid2d();
+  const auto in = MakeInput(c, ws);
+  const double dW_total =
+      Jfo(model) ? reynolds::Jfo2DLoadSensitivity(g, reynolds::Jfo2DInput{in, ws.inlet_fraction}, ws.reynolds2d, ws.jfo2d)
+                 : reynolds::LoadSensitivity2D(g, model.reynolds2d_options(), in, ws.reynolds2d);
+  return dW_total / (g.dy_m * static_cast<double>(model.ring_columns().size()));
 }
 
 }  // namespace
@@ -89,27 +126,28 @@ ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const Co
   const std::span<const double> offset = Offsets(model, c);
   ConjunctionLoads loads;
   double film_slope = 0.0;
-  if (want_slope) {
-    // dW/dh_m by a forward difference, the perturbed film solved first so
-    // that the workspace ends with the solution at h_m (the outputs and
-    // the next warm start read it). Relative step 1e-5: truncation and the
-    // solver's 1e-10 residual both stay far below what Newton needs.
+  const bool sor = model.reynolds2d_options().method == reynolds::Method2D::kSor;
+  if (want_slope && sor) {
+    // The SOR baseline has no final Jacobian: dW/dh_m by a forward
+    // difference, the perturbed film solved first so that the workspace
+    // ends with the solution at h_m (the outputs and the next warm start
+    // read it). Relative step 1e-5, well above the solver's resolution.
     const double dh = 1e-5 * h_min_m;
     ComposeFilm(model, offset, h_min_m + dh, ws);
     const auto r = Solve(model, c, ws);
     loads.solves = 2;
+    ComposeFilm(model, offset, h_min_m, ws);
     if (r.converged) {
       const double w_plus = MeanFilmLoad(model, ws);
-      ComposeFilm(model, offset, h_min_m, ws);
       loads.reynolds = Solve(model, c, ws);
       film_slope = (w_plus - MeanFilmLoad(model, ws)) / dh;
     } else {
-      ComposeFilm(model, offset, h_min_m, ws);
       loads.reynolds = Solve(model, c, ws);
     }
   } else {
     ComposeFilm(model, offset, h_min_m, ws);
     loads.reynolds = Solve(model, c, ws);
+    if (want_slope && loads.reynolds.converged) film_slope = FilmSlope(model, c, ws);
   }
   ws.last_h_min_m = h_min_m;
   loads.film_N_per_m = MeanFilmLoad(model, ws);
@@ -144,6 +182,7 @@ ConjunctionOutputs EvaluateConjunctionOutputs2D(const ConjunctionModel& model, c
   for (int j : model.ring_columns())
     if (offset[j] < offset[j_min]) j_min = j;
 
+  const bool jfo = Jfo(model);
   ConjunctionOutputs out;
   out.friction_viscous_N_per_m = out.friction_boundary_N_per_m = out.mass_flow_kg_per_m_s = 0.0;
   out.trailing_film_fraction = out.oil_film_left_m = 0.0;
@@ -152,6 +191,8 @@ ConjunctionOutputs EvaluateConjunctionOutputs2D(const ConjunctionModel& model, c
     col.h_node_m.assign(ws.h_node_m.begin() + j * nx, ws.h_node_m.begin() + (j + 1) * nx);
     col.h_face_m.assign(ws.h_face_m.begin() + j * (nx - 1), ws.h_face_m.begin() + (j + 1) * (nx - 1));
     reynolds::ExtractColumn(g, ws.reynolds2d, j, col.reynolds);
+    if (jfo)  // the Couette shear acts on the transported θ (SPEC §5)
+      col.jfo.theta.assign(ws.jfo2d.theta.begin() + j * nx, ws.jfo2d.theta.begin() + (j + 1) * nx);
     const ConjunctionOutputs o = EvaluateSliceOutputs(model, c, col);
     out.friction_viscous_N_per_m += o.friction_viscous_N_per_m;
     out.friction_boundary_N_per_m += o.friction_boundary_N_per_m;
@@ -174,6 +215,15 @@ ConjunctionOutputs EvaluateConjunctionOutputs2D(const ConjunctionModel& model, c
                     &out.cavitated_fraction, &out.trailing_film_fraction, &out.oil_film_left_m,
                     &out.oil_net_inflow_kg_per_m_s, &out.oil_content_kg_per_m})
     *v /= columns;
+  if (jfo) {
+    // The oil balance of the whole film, with the pressure-driven leak into
+    // the gap sector, so that the cycle's balance closes (SPEC §5).
+    const auto mb = reynolds::ComputeJfo2DMassBalance(g, reynolds::Jfo2DInput{MakeInput(c, ws), ws.inlet_fraction},
+                                                      ws.reynolds2d, ws.jfo2d);
+    const double length = g.dy_m * columns;  // the ring's columns
+    out.oil_net_inflow_kg_per_m_s = (mb.inflow_kg_s - mb.outflow_kg_s - mb.gap_exchange_kg_s) / length;
+    out.oil_content_kg_per_m = mb.content_kg / length;
+  }
   return out;
 }
 

@@ -189,8 +189,6 @@ bool Problem::IsValid(std::string* why) const {
     return validation::Reject(why, "ring: gap_width_m = " + validation::FormatNumber(ring.gap_width_m) +
                                        " must be less than a quarter of the bore circumference (elastic ring)");
   if (!Section("solver", why, [&](std::string* w) { return film.IsValid(w); })) return false;
-  if (film.dimension == FilmDimension::k2D && reynolds.inlet == reynolds::Inlet::kStarved)
-    return validation::Reject(why, "solver: the starved inlet is 1D only for now (conjunction = \"1d\")");
   if (!Section("solver", why, [&](std::string* w) { return reynolds.IsValid(w); })) return false;
   return Section("solver", why, [&](std::string* w) { return cycle.IsValid(w); });
 }

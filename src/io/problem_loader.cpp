@@ -418,11 +418,6 @@ void ReadSolver(const Section& s, reynolds::ReynoldsOptions* r, cycle::CycleOpti
   s.OnlyWhen("linear_solver_2d", two_d, "conjunction = \"2d\"", "conjunction = \"1d\"");
   s.ReadInt("phi_nodes", 8, &film->phi_nodes);
   s.ReadEnum("linear_solver_2d", &film->linear_solver);
-  if (two_d && r->inlet == reynolds::Inlet::kStarved)
-    s.Fail("inlet", "inlet = \"starved\" is 1D only for now (conjunction = \"1d\")");
-  if (two_d && r->cavitation == reynolds::Cavitation::kJfo)
-    s.Fail("cavitation", "cavitation = \"jfo\" with conjunction = \"2d\" is not available yet; use "
-                         "\"swift_stieber\" in 2D or conjunction = \"1d\"");
   s.ReadSi("cavitation_pressure_kPa", detail::kKilo, detail::kNonNegative, &r->cavitation_pressure_Pa);
   s.ReadSi("tolerance", detail::kSame, kOpenUnit, &r->tolerance);
   s.ReadInt("max_iterations", 1, &r->max_iterations);

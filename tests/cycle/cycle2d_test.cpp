@@ -134,5 +134,50 @@ TEST(Cycle2D, DistortedBoreCycleIsPeriodicAndBalanced) {
   }
 }
 
+// JFO (p–θ, SPEC §5) and the starved inlet (SPEC §8) in the 2D cycle: a
+// uniform film gives the 1D JFO cycle, starved or flooded, and with a gap
+// and a distorted bore the cycle's oil balance (film + gap leak) closes.
+TEST(Cycle2D, JfoUniformFilmReproducesThe1DJfoCycleFloodedAndStarved) {
+  for (const bool starved : {false, true}) {
+    Problem two = Coarse2D(12, 0.0);
+    two.reynolds.cavitation = reynolds::Cavitation::kJfo;
+    if (starved) {
+      two.reynolds.inlet = reynolds::Inlet::kStarved;
+      two.reynolds.supply_film_m = 0.5e-6;
+    }
+    Problem one = two;
+    one.film.dimension = FilmDimension::k1D;
+    const CycleResult r1 = SimulateCycle(one), r2 = SimulateCycle(two);
+    ASSERT_EQ(r2.summary.termination, CycleTermination::kPeriodic) << r2.summary.message;
+    std::printf("JFO uniform 2D vs 1D (%s): FMEP %.6f vs %.6f Pa, oil balance %.1e\n", starved ? "starved" : "flooded",
+                r2.summary.fmep_Pa, r1.summary.fmep_Pa, r2.summary.oil_balance_error);
+    EXPECT_NEAR(r2.summary.fmep_Pa, r1.summary.fmep_Pa, 1e-3 * r1.summary.fmep_Pa);
+    EXPECT_LT(r2.summary.oil_balance_error, 1e-6);
+    for (std::size_t k = 0; k < r1.steps.size(); ++k) {
+      EXPECT_NEAR(r2.steps[k].h_min_m, r1.steps[k].h_min_m, 1e-3 * r1.steps[k].h_min_m) << r1.steps[k].crank_deg;
+      EXPECT_NEAR(r2.steps[k].oil_film_left_m, r1.steps[k].oil_film_left_m, 1e-3 * r1.steps[k].oil_film_left_m + 1e-12)
+          << r1.steps[k].crank_deg;
+    }
+  }
+}
+
+TEST(Cycle2D, JfoDistortedBoreWithGapClosesTheOilBalance) {
+  Problem p = Coarse2D(16, 0.2e-3);
+  p.reynolds.cavitation = reynolds::Cavitation::kJfo;
+  p.bore.orders = {2};
+  p.bore.cos_m = {1e-6};
+  p.bore.sin_m = {0.0};
+  const CycleResult r = SimulateCycle(p);
+  ASSERT_EQ(r.summary.termination, CycleTermination::kPeriodic) << r.summary.message;
+  std::printf("JFO distorted bore with gap: oil balance %.2e, %.2f solves/step\n", r.summary.oil_balance_error,
+              r.summary.mean_reynolds_solves);
+  EXPECT_LT(r.summary.oil_balance_error, 1e-6);
+  EXPECT_LE(r.summary.max_balance_residual, p.cycle.load_tolerance);
+  for (const auto& row : r.steps) {
+    EXPECT_GE(row.trailing_film_fraction, 0.0);
+    EXPECT_LE(row.trailing_film_fraction, 1.0 + 1e-12);
+  }
+}
+
 }  // namespace
 }  // namespace ringsim::cycle

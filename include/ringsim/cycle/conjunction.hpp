@@ -16,6 +16,7 @@
 #include "ringsim/lubricant/lubricant.hpp"
 #include "ringsim/reynolds/jfo1d.hpp"
 #include "ringsim/reynolds/reynolds1d.hpp"
+#include "ringsim/reynolds/jfo2d.hpp"
 #include "ringsim/reynolds/reynolds2d.hpp"
 
 namespace ringsim::cycle {
@@ -132,6 +133,8 @@ struct ConjunctionWorkspace {
   // 2D: h_node_m / h_face_m hold the (x, φ) film (Grid2D::Index order,
   // x-faces j·(nx−1)+i); the solver state and a column scratch.
   reynolds::Reynolds2DWorkspace reynolds2d;
+  reynolds::Jfo2DWorkspace jfo2d;           ///< 2D JFO: θ per node and solver state
+  std::vector<double> inlet_fraction;       ///< 2D starved inlet: θ entering each column [-]
   std::vector<double> column_load_N_per_m;  ///< 2D: ∫ p dx per column, absolute [N/m]
   std::vector<double> column_asperity_N_per_m;  ///< 2D: asperity load per column [N/m]
   std::vector<double> column_min_film_m;    ///< 2D: minimum film of each column [m]
