@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "conjunction2d.hpp"
+#include "reynolds_input.hpp"
 
 namespace ringsim::cycle {
 
@@ -61,17 +62,7 @@ void ConjunctionModel::Setup2D() {
 
 namespace {
 reynolds::Reynolds1DInput MakeInput(const ConjunctionCondition& c, const ConjunctionWorkspace& ws) {
-  reynolds::Reynolds1DInput in;
-  in.h_node_m = ws.h_node_m;
-  in.h_face_m = ws.h_face_m;
-  in.sliding_m_s = c.sliding_m_s;
-  in.entrainment_m_s = 0.5 * c.sliding_m_s;  // SPEC §1: ring at rest, u = U/2
-  in.p_combustion_Pa = c.p_combustion_Pa;
-  in.p_crankcase_Pa = c.p_crankcase_Pa;
-  in.temperature_K = c.temperature_K;
-  in.dt_s = c.dt_s;
-  in.rho_h_old_kg_m2 = c.rho_h_old_kg_m2;
-  return in;
+  return detail::ReynoldsInput<reynolds::Reynolds1DInput>(c, ws);
 }
 
 /// Trapezoid rule on the uniform node grid.

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "reynolds_input.hpp"
 #include "ringsim/common/input_error.hpp"
 
 namespace ringsim::cycle {
@@ -37,17 +38,7 @@ void ComposeFilm(const ConjunctionModel& model, std::span<const double> offset, 
 }
 
 reynolds::Reynolds2DInput MakeInput(const ConjunctionCondition& c, const ConjunctionWorkspace& ws) {
-  reynolds::Reynolds2DInput in;
-  in.h_node_m = ws.h_node_m;
-  in.h_xface_m = ws.h_face_m;
-  in.sliding_m_s = c.sliding_m_s;
-  in.entrainment_m_s = 0.5 * c.sliding_m_s;  // SPEC §1: ring at rest, u = U/2
-  in.p_combustion_Pa = c.p_combustion_Pa;
-  in.p_crankcase_Pa = c.p_crankcase_Pa;
-  in.temperature_K = c.temperature_K;
-  in.dt_s = c.dt_s;
-  in.rho_h_old_kg_m2 = c.rho_h_old_kg_m2;
-  return in;
+  return detail::ReynoldsInput<reynolds::Reynolds2DInput>(c, ws);
 }
 
 /// Mean film load per unit length over the ring's columns; the load of

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "reynolds_input.hpp"
 #include "ringsim/reynolds/film_balance.hpp"
 
 namespace ringsim::cycle {
@@ -26,16 +27,7 @@ bool SolveCombined(const ConjunctionModel& model, const ConjunctionCondition& c,
   const int n = g.nodes();
   ws.h_node_m.resize(n);
   ws.h_face_m.resize(n - 1);
-  reynolds::Reynolds1DInput in;
-  in.h_node_m = ws.h_node_m;
-  in.h_face_m = ws.h_face_m;
-  in.sliding_m_s = c.sliding_m_s;
-  in.entrainment_m_s = 0.5 * c.sliding_m_s;  // SPEC §1: ring at rest, u = U/2
-  in.p_combustion_Pa = c.p_combustion_Pa;
-  in.p_crankcase_Pa = c.p_crankcase_Pa;
-  in.temperature_K = c.temperature_K;
-  in.dt_s = c.dt_s;
-  in.rho_h_old_kg_m2 = c.rho_h_old_kg_m2;
+  const auto in = detail::ReynoldsInput<reynolds::Reynolds1DInput>(c, ws);
   reynolds::FilmLoadBalance bal;
   bal.s_node_m = model.profile_node_m();
   bal.s_face_m = model.profile_face_m();
