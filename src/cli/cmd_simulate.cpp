@@ -22,6 +22,9 @@ void PrintStrokeTable(const cycle::CycleResult& r) {
               m.cycle_mean_power_W, m.fmep_Pa, m.fmep_Pa * 1e-5, m.energy_per_cycle_J);
   std::printf("%s; %.2f Reynolds solves per crank step; max balance residual %.2e; %.3f s\n",
               m.message.c_str(), m.mean_reynolds_solves, m.max_balance_residual, m.wall_time_s);
+  if (m.mean_coupling_iterations > 0.0)
+    std::printf("elastic ring: %.2f film-ring coupling iterations per crank step (at most %d)\n",
+                m.mean_coupling_iterations, m.max_coupling_iterations);
 }
 }  // namespace
 

@@ -189,6 +189,14 @@ bool Problem::IsValid(std::string* why) const {
     return validation::Reject(why, "ring: gap_width_m = " + validation::FormatNumber(ring.gap_width_m) +
                                        " must be less than a quarter of the bore circumference (elastic ring)");
   if (!Section("solver", why, [&](std::string* w) { return film.IsValid(w); })) return false;
+  // The elastic ring bends around the circumference: only the 2D film sees
+  // Δ(φ) (SPEC §3, §6; cycle/elastic_coupling.hpp).
+  if (ring.structure.model == ring::RingModel::kElastic && film.dimension != FilmDimension::k2D)
+    return validation::Reject(why, "ring: model = \"elastic\" needs [solver] conjunction = \"2d\" (the 1D film has "
+                                   "no circumference for the ring to bend along)");
+  if (ring.structure.model == ring::RingModel::kElastic && !bore.table_phi_rad.empty())
+    return validation::Reject(why, "bore: a measured table (file) is not supported with [ring] model = \"elastic\" "
+                                   "yet; give distortion_orders");
   if (film.dimension == FilmDimension::k2D && reynolds.inlet == reynolds::Inlet::kStarved)
     return validation::Reject(why, "solver: the starved inlet is 1D only for now (conjunction = \"1d\")");
   if (!Section("solver", why, [&](std::string* w) { return reynolds.IsValid(w); })) return false;

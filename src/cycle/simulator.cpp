@@ -5,11 +5,13 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <sstream>
 
 #include "ringsim/common/input_error.hpp"
 #include "ringsim/cycle/conjunction.hpp"
+#include "ringsim/cycle/elastic_coupling.hpp"
 #include "ringsim/cycle/liner_film.hpp"
 #include "ringsim/cycle/radial_balance.hpp"
 #include "ringsim/engine/engine.hpp"
@@ -125,6 +127,9 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       engine::ElasticPressure_Pa(problem.ring.tangential_tension_N, geo.bore_m, b) * b;
 
   ConjunctionWorkspace ws;
+  // SPEC §6: the elastic ring's Δ(φ, t), coupled to the film at every step.
+  std::unique_ptr<ElasticCoupling> elastic;
+  if (problem.ring.structure.model == ring::RingModel::kElastic) elastic = std::make_unique<ElasticCoupling>(model, dt);
   // The cycle starts from a film of `initial_film_m` at rest before 0°, so
   // that even the first step has a squeeze history (a smooth ring at a dead
   // centre has no quasi-static balance).
@@ -133,6 +138,10 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
     const double T0 = LinerTemperature_K(problem, 0.0);
     const double rho0 = model.oil().Density_kg_m3(T0, problem.reynolds.cavitation_pressure_Pa);
     RestingOilContent(model, opt.initial_film_m, rho0, prev.rho_h_kg_m2);
+    // The elastic ring starts round in its round stress-free shape, i.e.
+    // following the bore (Δ = 0, ElasticCoupling), and its resting film with it.
+    if (problem.ring.structure.model == ring::RingModel::kElastic)
+      ElasticRestingOilContent(model, opt.initial_film_m, rho0, prev.rho_h_kg_m2);
   }
   const bool jfo = problem.reynolds.cavitation == reynolds::Cavitation::kJfo;
   // SOR stops on a relative change, so its results depend on the start:
@@ -162,7 +171,8 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
   }
   const int max_cycles = opt.squeeze ? opt.max_cycles : 1;
   double h_start_previous = NAN;
-  long solves = 0, step_count = 0;
+  long solves = 0, step_count = 0, couplings = 0;
+  int most_couplings = 0;
   int cycle = 0;
   bool periodic = false;
   double periodic_error = NAN;
@@ -203,8 +213,21 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
         const double h_x = history.Extrapolate(problem.reynolds.cavitation_pressure_Pa, ws.reynolds.p_Pa);
         if (h_x > 0.0) guess = ws.last_h_min_m = h_x;
       }
-      const BalanceSummary bal = SolveRadialBalance(model, c, applied, guess, ws);
-      solves += bal.reynolds_solves;
+      BalanceSummary bal;
+      CouplingSummary coupled;
+      if (elastic) {
+        coupled = elastic->Step(c, applied, guess, ws);
+        c.column_offset_m = elastic->offsets();  // the outputs see the accepted film
+        bal = coupled.balance;
+        solves += coupled.reynolds_solves;
+        couplings += coupled.iterations;
+        most_couplings = std::max(most_couplings, coupled.iterations);
+        if (!coupled.converged) bal.message = coupled.message;
+        bal.converged = bal.converged && coupled.converged;
+      } else {
+        bal = SolveRadialBalance(model, c, applied, guess, ws);
+        solves += bal.reynolds_solves;
+      }
       ++step_count;
       if (!bal.converged) {
         std::ostringstream os;
@@ -254,7 +277,23 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       row.oil_content_kg = out.oil_content_kg_per_m * circ;
       row.balance_residual = bal.relative_residual;
       row.complementarity_violation = bal.loads.reynolds.complementarity_violation;
-      row.reynolds_solves = bal.reynolds_solves;
+      row.reynolds_solves = elastic ? coupled.reynolds_solves : bal.reynolds_solves;
+      if (elastic) {
+        row.coupling_iterations = coupled.iterations;
+        row.delta_min_m = coupled.delta_min_m;
+        row.delta_max_m = coupled.delta_max_m;
+        row.ring_deflection_min_m = coupled.deflection_min_m;
+        row.ring_deflection_max_m = coupled.deflection_max_m;
+        elastic->Commit();
+      } else if (model.two_d()) {  // the rigid ring: Δ is the bore deviation
+        row.delta_min_m = INFINITY;
+        row.delta_max_m = -INFINITY;
+        for (int j : model.ring_columns()) {
+          const double d = problem.bore.Deviation_m(model.grid2d().phi_rad[j]);
+          row.delta_min_m = std::min(row.delta_min_m, d);
+          row.delta_max_m = std::max(row.delta_max_m, d);
+        }
+      }
       if (model.two_d()) {
         around.h_min_m[k] = ws.column_min_film_m;
         around.film_load_N_per_m[k] = ws.column_load_N_per_m;
@@ -329,6 +368,8 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
   sum.fmep_Pa = energy / geo.displaced_volume_m3();
   sum.total_reynolds_solves = solves;
   sum.mean_reynolds_solves = step_count > 0 ? static_cast<double>(solves) / step_count : 0.0;
+  sum.mean_coupling_iterations = step_count > 0 ? static_cast<double>(couplings) / step_count : 0.0;
+  sum.max_coupling_iterations = most_couplings;
   SummariseStrokes(result);
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

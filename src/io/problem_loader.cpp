@@ -495,6 +495,15 @@ cycle::Problem ParseProblem(std::string_view toml_text, const std::string& file_
   ReadOil(top.Sub("oil"), p.liner, &p.oil);
   ReadBore(top.Sub("bore"), base_dir, p.engine.bore_m, &p.bore, &p.data_files.bore_table);
   ReadSolver(top.Sub("solver"), &p.reynolds, &p.cycle, &p.film);
+  if (p.ring.structure.model == ring::RingModel::kElastic) {
+    // SPEC §6: the elastic ring's Δ(φ) needs the film around the circumference.
+    if (p.film.dimension != cycle::FilmDimension::k2D)
+      ring.Fail("model", "model = \"elastic\" needs [solver] conjunction = \"2d\" (the 1D film has no "
+                         "circumference for the ring to bend along)");
+    if (!p.bore.table_phi_rad.empty())
+      top.Sub("bore").Fail("file", "a measured bore table is not supported with [ring] model = \"elastic\" yet; "
+                                   "give distortion_orders");
+  }
 
   // Safety net: the modules' own rules (a rule the loader lacks shows here).
   std::string why;

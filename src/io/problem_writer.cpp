@@ -180,6 +180,9 @@ std::string ToToml(const cycle::Problem& p, const std::string& relative_to) {
   w.Int("out_of_plane_modes", st.out_of_plane_modes);
   w.Si("damping_ratio", st.damping_ratio, kSame);
   w.Enum("integrator", st.integrator);
+  w.Si("coupling_tolerance_nm", st.coupling_tolerance_m, kNano);
+  w.Int("max_coupling_iterations", st.max_coupling_iterations);
+  w.Si("coupling_relaxation", st.coupling_relaxation, kSame);
 
   w.Section("liner");
   w.Si("temperature_tdc_C", p.liner.temperature_tdc_K, kCelsius);

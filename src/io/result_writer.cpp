@@ -47,6 +47,9 @@ const Column kColumns[] = {
     {"twist_rad", [](const cycle::CrankStepResult& r) { return r.twist_rad; }},
     {"delta_min_um", [](const cycle::CrankStepResult& r) { return r.delta_min_m * 1e6; }},
     {"delta_max_um", [](const cycle::CrankStepResult& r) { return r.delta_max_m * 1e6; }},
+    {"ring_deflection_min_um", [](const cycle::CrankStepResult& r) { return r.ring_deflection_min_m * 1e6; }},
+    {"ring_deflection_max_um", [](const cycle::CrankStepResult& r) { return r.ring_deflection_max_m * 1e6; }},
+    {"coupling_iterations", [](const cycle::CrankStepResult& r) { return double(r.coupling_iterations); }},
     {"balance_residual", [](const cycle::CrankStepResult& r) { return r.balance_residual; }},
     {"reynolds_solves", [](const cycle::CrankStepResult& r) { return double(r.reynolds_solves); }},
 };
@@ -97,6 +100,8 @@ std::string SummaryJson(const cycle::Problem& problem, const cycle::CycleResult&
   j["crank_steps"] = result.steps.size();
   j["mean_reynolds_solves_per_step"] = s.mean_reynolds_solves;
   j["total_reynolds_solves"] = s.total_reynolds_solves;
+  j["mean_coupling_iterations_per_step"] = s.mean_coupling_iterations;
+  j["max_coupling_iterations_per_step"] = s.max_coupling_iterations;
   j["max_balance_residual"] = s.max_balance_residual;
   j["stalled_meniscus_steps"] = s.stalled_meniscus_steps;
   j["max_complementarity_violation"] = s.max_complementarity_violation;

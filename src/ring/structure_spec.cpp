@@ -51,6 +51,12 @@ bool RingStructureSpec::IsValid(std::string* why) const {
                                    "must be <= elements = " + std::to_string(elements));
   if (!(std::isfinite(damping_ratio) && damping_ratio >= 0.0 && damping_ratio < 1.0))
     return validation::RejectField(why, "damping_ratio", damping_ratio, "must be in [0, 1)");
+  if (!(std::isfinite(coupling_tolerance_m) && coupling_tolerance_m > 0.0))
+    return validation::RejectField(why, "coupling_tolerance_m", coupling_tolerance_m, "must be > 0");
+  if (max_coupling_iterations < 1)
+    return validation::RejectField(why, "max_coupling_iterations", max_coupling_iterations, "must be >= 1");
+  if (!(coupling_relaxation > 0.0 && coupling_relaxation <= 1.0))
+    return validation::RejectField(why, "coupling_relaxation", coupling_relaxation, "must be in (0, 1]");
   return true;
 }
 

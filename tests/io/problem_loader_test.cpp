@@ -28,6 +28,7 @@ constexpr const char* kShipped[] = {"seed_engine_1000rpm",       "seed_engine_15
                                     "calibrate_seed_engine",     "seed_engine_1500rpm_jfo",
                                     "starved_ring",              "coated_ring_section",
                                     "sweep_tension_crown",       "bore_distortion_2d",
+                                    "bore_distortion_2d_elastic",
                                     "uq_calibrated"};
 
 class ShippedProblem : public ::testing::TestWithParam<const char*> {};

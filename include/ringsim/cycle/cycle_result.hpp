@@ -36,8 +36,17 @@ struct CrankStepResult {
   double oil_net_inflow_kg_s = 0.0;  ///< net oil into the conjunction (combustion side − crankcase side) [kg/s]
   double oil_content_kg = 0.0;       ///< oil in the conjunction Σ ρθh dx · πD [kg]
   double twist_rad = 0.0;            ///< β; 0 for the rigid ring
-  double delta_min_m = 0.0;          ///< Δ(φ) extrema; 0 for a rigid ring in a round bore
+  /// 2D: extrema over the ring's columns of Δ_j = R_b(φ_j) − R_0 − w_j, the
+  /// bore deviation less the elastic ring's outward deflection (before the
+  /// film's shift to min 0), so delta_max − delta_min is the film's variation
+  /// around the ring [m]; 0 in 1D and for a rigid ring in a round bore.
+  double delta_min_m = 0.0;
   double delta_max_m = 0.0;
+  /// Elastic ring: extrema of its radial (outward) deflection w over the ring's columns [m]; 0 rigid.
+  double ring_deflection_min_m = 0.0;
+  double ring_deflection_max_m = 0.0;
+  /// Elastic ring: film ↔ ring iterations (radial balances) of this step; 0 rigid.
+  int coupling_iterations = 0;
   double balance_residual = 0.0;     ///< relative radial-balance residual [-]
   /// JFO: complementarity violation of an accepted stalled meniscus (0: none) [-]
   double complementarity_violation = 0.0;
@@ -75,6 +84,9 @@ struct CycleSummary {
   double oil_exchanged_per_cycle_kg = 0.0;  ///< Σ Δt |ṁ_net| [kg], the scale of the two above
   double mean_oil_film_left_m = 0.0;  ///< cycle mean of oil_film_left_m [m]
   double mean_reynolds_solves = 0.0; ///< per crank step, over all cycles run
+  /// Elastic ring: film ↔ ring iterations per crank step, over all cycles run; 0 rigid.
+  double mean_coupling_iterations = 0.0;
+  int max_coupling_iterations = 0;   ///< the most of one crank step (elastic ring)
   /// Reported-cycle steps whose JFO solve accepted a stalled meniscus
   /// (Reynolds1DSummary::complementarity_violation > 0) and the largest
   /// such violation [-]; 0 when every step met the complementarity exactly.

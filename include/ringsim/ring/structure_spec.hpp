@@ -35,6 +35,11 @@ struct RingStructureSpec {
   int out_of_plane_modes = 10;             ///< flexible out-of-plane modes kept for the cycle [-]
   double damping_ratio = 0.02;             ///< modal damping ratio ζ of every kept mode [-]
   RingIntegrator integrator = RingIntegrator::kNewmark;
+  // The film ↔ ring iteration of each crank step (cycle/elastic_coupling.hpp):
+  // it stops when no column's film offset Δ_j moves more than the tolerance.
+  double coupling_tolerance_m = 1e-9;      ///< max |Δ_j change| of a converged step [m]
+  int max_coupling_iterations = 30;        ///< film ↔ ring iterations per crank step [-]
+  double coupling_relaxation = 1.0;        ///< factor on each (Newton) update of Δ, (0, 1] [-]
   // The gap ([ring] gap_width_mm) and the bore shape ([bore]) belong to the
   // whole problem (the 2D film uses them too): cycle::RingSpec::gap_width_m,
   // cycle::BoreSpec.

@@ -1,0 +1,88 @@
+#pragma once
+// The elastic ring coupled to the 2D film at one crank step (SPEC §3, §6,
+// seed Eq. 1; docs/theory.md, "Elastic ring in the cycle"). The film is
+//   h(x, φ_j) = h_m + s(x) + Δ_j,  Δ_j = R_b(φ_j) − R_0 − w_j − min over the ring's columns,
+// w_j the ring's radial (outward) deflection at column j. The ring is loaded
+// by the net radial load per column q_j = w_e + w_g − (W_h + W_a)_j minus its
+// mean over the ring (the mean is balanced by h_m, the rigid-body part). Per
+// step: radial balance at the current Δ → column loads → ring trial step →
+// Δ' = bore − w; Δ is updated by a Newton step on Δ − Δ'(Δ) whose Jacobian
+// takes the film stiffness of each column (its load change under a uniform
+// shift of h_m) as diagonal and the ring's step compliance exactly, until no
+// column's Δ moves more than [ring.structure] coupling_tolerance_nm.
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "ringsim/cycle/conjunction.hpp"
+#include "ringsim/cycle/radial_balance.hpp"
+#include "ringsim/ring/elastic_ring.hpp"
+
+namespace ringsim::cycle {
+
+/// cycle::BoreSpec (orders n with a_n, b_n) → ring::BoreShape (a_n, b_n at
+/// index n − 2). Throws ringsim::InputError for a measured bore table.
+ring::BoreShape RingBoreShape(const BoreSpec& bore);
+
+/// The oil at rest before the first step under an elastic ring that starts
+/// conformed to the bore (Δ = 0, the first Step's start): ρ (h_m + s(x)) on
+/// every column [kg/m²] (RestingOilContent takes the rigid ring's Δ).
+void ElasticRestingOilContent(const ConjunctionModel& model, double h_min_m, double rho_kg_m3,
+                              std::vector<double>& rho_h_kg_m2);
+
+struct CouplingSummary {
+  bool converged = false;
+  int iterations = 0;         ///< film ↔ ring iterations (radial balances) spent
+  int reynolds_solves = 0;    ///< conjunction solves of all of them
+  double change_m = 0.0;      ///< max |Δ_j change| of the last iteration [m]
+  BalanceSummary balance;     ///< the radial balance at the accepted Δ
+  /// Extrema over the ring's columns of R_b − R_0 − w (before the shift to
+  /// min 0) at the accepted step [m].
+  double delta_min_m = 0.0, delta_max_m = 0.0;
+  double deflection_min_m = 0.0, deflection_max_m = 0.0;  ///< of w over the ring's columns [m]
+  std::string message;        ///< why it stopped, when not converged
+};
+
+/// The ring of a problem with model = "elastic" and a 2D film; it keeps the
+/// ring's time-stepping state between crank steps. Throws InputError for a
+/// 1D film or a bore table.
+class ElasticCoupling {
+ public:
+  /// `model` must outlive this object; `dt_s` is the crank step's time [s].
+  ElasticCoupling(const ConjunctionModel& model, double dt_s);
+
+  /// Couples film and ring for condition `c` (its column_offset_m is
+  /// replaced) and applied load w_e + w_g [N/m]. The first call puts the
+  /// ring in static equilibrium under its loads; later calls take one
+  /// time step from the last committed state. Leaves `ws` at the film of the
+  /// accepted Δ (offsets()).
+  CouplingSummary Step(ConjunctionCondition c, double applied_N_per_m, double h_guess_m, ConjunctionWorkspace& ws);
+  /// Accepts the last Step as the state at this crank angle.
+  void Commit();
+
+  /// Δ_j of the last Step (≥ 0, min 0 over the ring's columns) [m].
+  std::span<const double> offsets() const { return offset_; }
+  const ring::ElasticRing& ring() const { return ring_; }
+
+ private:
+  void NetLoads(const ConjunctionWorkspace& ws);
+  void Deflect();
+  void NewtonUpdate(const std::vector<double>& stiffness, double relaxation, double h_min_m);
+
+  const ConjunctionModel& model_;
+  ring::ElasticRing ring_;
+  ring::RingWorkspace rws_;
+  bool started_ = false;       ///< a state has been committed
+  double face_to_axis_;        ///< (D/2)/R: load per face length → per neutral-axis length
+  std::vector<int> ring_cols_;
+  std::vector<double> bore_m_;     ///< R_b − R_0 at every column [m]
+  std::vector<double> offset_;     ///< Δ in use [m]
+  std::vector<double> target_;     ///< Δ' = bore − w shifted [m]
+  Eigen::VectorXd q_r_, empty_;    ///< net radial load per neutral-axis length [N/m]
+  Eigen::MatrixXd w_ring_;         ///< in-plane mode shapes w at the ring's columns
+  Eigen::VectorXd length_ring_;    ///< ℓ at the ring's columns [m]
+};
+
+}  // namespace ringsim::cycle

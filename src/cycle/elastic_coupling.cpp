@@ -1,0 +1,235 @@
+// SPEC §3, §6 (seed Eq. 1): the elastic ring and the 2D film at one crank
+// step, iterated to agreement (docs/theory.md, "Elastic ring in the cycle").
+#include "ringsim/cycle/elastic_coupling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "ringsim/common/input_error.hpp"
+#include "ringsim/ring/section_properties.hpp"
+
+namespace ringsim::cycle {
+
+ring::BoreShape RingBoreShape(const BoreSpec& bore) {
+  if (!bore.table_phi_rad.empty())
+    throw InputError("", 0, "bore.file",
+                     "a measured bore table is not supported with [ring] model = \"elastic\" yet; give "
+                     "distortion_orders");
+  ring::BoreShape shape;
+  for (std::size_t i = 0; i < bore.orders.size(); ++i) {
+    const int n = bore.orders[i];
+    if (n < 2) throw InputError("", 0, "bore.distortion_orders", "order " + std::to_string(n) + " must be >= 2");
+    const std::size_t k = static_cast<std::size_t>(n - 2);
+    if (shape.cos_m.size() <= k) {
+      shape.cos_m.resize(k + 1, 0.0);
+      shape.sin_m.resize(k + 1, 0.0);
+    }
+    shape.cos_m[k] += i < bore.cos_m.size() ? bore.cos_m[i] : 0.0;
+    shape.sin_m[k] += i < bore.sin_m.size() ? bore.sin_m[i] : 0.0;
+  }
+  return shape;
+}
+
+void ElasticRestingOilContent(const ConjunctionModel& model, double h_min_m, double rho,
+                              std::vector<double>& rho_h) {
+  const int nx = model.grid().nodes(), columns = model.grid2d().nphi();
+  rho_h.resize(static_cast<std::size_t>(nx) * columns);
+  for (int j = 0; j < columns; ++j)
+    for (int i = 0; i < nx; ++i) rho_h[j * nx + i] = rho * (h_min_m + model.profile_node_m()[i]);
+}
+
+namespace {
+
+ring::ElasticRing MakeRing(const ConjunctionModel& model, double dt_s) {
+  const Problem& p = model.problem();
+  if (!model.two_d())
+    throw InputError(p.source_file, 0, "ring.model",
+                     "model = \"elastic\" needs [solver] conjunction = \"2d\" (the 1D film has no circumference "
+                     "for the ring to bend along)");
+  const auto& r = p.ring;
+  const ring::SectionProperties section = ring::RectangularRingSection(
+      r.face_width_m, r.radial_width_m, p.engine.bore_m, r.youngs_modulus_Pa, r.poisson_ratio, r.density_kg_m3);
+  try {
+    return ring::ElasticRing(section, r.structure, r.gap_width_m, p.engine.bore_m, RingBoreShape(p.bore),
+                             model.grid2d().phi_rad, dt_s);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(p.source_file, 0, "ring.structure", e.what());
+  }
+}
+
+/// Shifts Δ so that its minimum over the ring's columns is 0 (h_m stays the
+/// minimum film, SPEC §3); gap columns (no ring) are kept ≥ 0.
+void ShiftToMinimumZero(const std::vector<int>& ring_cols, std::vector<double>& delta) {
+  double lowest = INFINITY;
+  for (int j : ring_cols) lowest = std::min(lowest, delta[j]);
+  for (double& d : delta) d = std::max(0.0, d - lowest);
+}
+
+}  // namespace
+
+ElasticCoupling::ElasticCoupling(const ConjunctionModel& model, double dt_s)
+    : model_(model), ring_(MakeRing(model, dt_s)), rws_(ring_.MakeWorkspace()) {
+  const Problem& p = model.problem();
+  face_to_axis_ = 0.5 * p.engine.bore_m / ring_.model().section.radius_m;
+  ring_cols_ = model.ring_columns();
+  const auto& phi = model.grid2d().phi_rad;
+  const int nphi = model.grid2d().nphi();
+  bore_m_.resize(nphi);
+  for (int j = 0; j < nphi; ++j) bore_m_[j] = p.bore.Deviation_m(phi[j]);
+  offset_.assign(nphi, 0.0);  // the first step starts from a ring that follows the bore
+  target_.assign(nphi, 0.0);
+  q_r_.setZero(nphi);
+  const auto& basis = ring_.basis();
+  const int n = static_cast<int>(ring_cols_.size()), m = basis.in_plane_count();
+  w_ring_.resize(n, m);
+  length_ring_.resize(n);
+  for (int r = 0; r < n; ++r) {
+    w_ring_.row(r) = basis.w().row(ring_cols_[r]).head(m);
+    length_ring_(r) = basis.column_length_m()(ring_cols_[r]);
+  }
+}
+
+void ElasticCoupling::NetLoads(const ConjunctionWorkspace& ws) {
+  // SPEC §6, Eq. 1: q = w_e + w_g − w_h − w_a per column; its ℓ-weighted
+  // mean is the rigid-body part, carried by h_m (the radial balance), so the
+  // ring sees only the variation around the circumference.
+  double sum = 0.0, length = 0.0;
+  for (std::size_t r = 0; r < ring_cols_.size(); ++r) {
+    const int j = ring_cols_[r];
+    sum += length_ring_(r) * (ws.column_load_N_per_m[j] + ws.column_asperity_N_per_m[j]);
+    length += length_ring_(r);
+  }
+  const double mean = length > 0.0 ? sum / length : 0.0;
+  q_r_.setZero();
+  for (int j : ring_cols_)
+    q_r_(j) = face_to_axis_ * (mean - ws.column_load_N_per_m[j] - ws.column_asperity_N_per_m[j]);
+}
+
+void ElasticCoupling::Deflect() {
+  if (started_)
+    ring_.TrialStep(q_r_, empty_, empty_, empty_, &rws_);
+  else
+    ring_.Start(q_r_, empty_, empty_, empty_, &rws_);  // at rest, in static equilibrium
+  for (std::size_t j = 0; j < target_.size(); ++j) target_[j] = bore_m_[j] - rws_.w(static_cast<Eigen::Index>(j));
+  ShiftToMinimumZero(ring_cols_, target_);
+}
+
+void ElasticCoupling::NewtonUpdate(const std::vector<double>& stiffness, double relaxation, double h_min_m) {
+  // F(Δ) = Δ − Δ'(Δ) = 0 on the ring's columns. Linearised: a change δ of Δ
+  // moves the column loads by −k (δ + δh_m) with δh_m = −Σkδ/Σk (the radial
+  // balance), the ring's loads by s (I − 1ℓᵀ/Σℓ) K (I − 1kᵀ/Σk) δ, and w by
+  // W diag(c) Wᵀ diag(ℓ) times that (c: the step's modal compliance). So
+  // F' = I + W A with A = diag(c) Wᵀ diag(ℓ) s (I − 1ℓᵀ/Σℓ) K (I − 1kᵀ/Σk),
+  // of rank m (the kept in-plane modes): Woodbury, an m × m solve.
+  const int n = static_cast<int>(ring_cols_.size()), m = static_cast<int>(w_ring_.cols());
+  Eigen::VectorXd residual(n), k(n);
+  for (int r = 0; r < n; ++r) {
+    residual(r) = target_[ring_cols_[r]] - offset_[ring_cols_[r]];
+    k(r) = stiffness[ring_cols_[r]];
+  }
+  Eigen::VectorXd delta = residual;
+  const double k_sum = k.sum();
+  if (m > 0 && k_sum > 0.0) {
+    const auto& basis = ring_.basis();
+    Eigen::VectorXd c(m);
+    for (int j = 0; j < m; ++j) {
+      const double w = basis.omega_rad_s()(j);
+      c(j) = started_ ? ring_.integrator().compliance()(j) : (w > 0.0 ? 1.0 / (w * w) : 0.0);
+    }
+    Eigen::MatrixXd A = w_ring_.transpose() * length_ring_.asDiagonal();  // m × n
+    const Eigen::VectorXd a1 = A.rowwise().sum();
+    A -= a1 * length_ring_.transpose() / length_ring_.sum();
+    A *= (face_to_axis_ * k).asDiagonal();
+    const Eigen::VectorXd a2 = A.rowwise().sum();
+    A -= a2 * k.transpose() / k_sum;
+    A = c.asDiagonal() * A;
+    const Eigen::MatrixXd small = Eigen::MatrixXd::Identity(m, m) + A * w_ring_;
+    const Eigen::VectorXd y = small.partialPivLu().solve(A * residual);
+    delta -= w_ring_ * y;
+  }
+  // Trust region: the film loads are strongly nonlinear in h (∝ 1/h and
+  // steeper in contact), so no column's film h_m + Δ_j may shrink by more
+  // than half or grow by more than three times itself in one update; the
+  // whole step is scaled (its direction kept).
+  double t = relaxation;
+  for (int r = 0; r < n; ++r) {
+    const double film = h_min_m + offset_[ring_cols_[r]];
+    if (delta(r) < 0.0) t = std::min(t, 0.5 * film / -delta(r));
+    if (delta(r) > 0.0) t = std::min(t, 3.0 * film / delta(r));
+  }
+  for (int r = 0; r < n; ++r) offset_[ring_cols_[r]] += t * delta(r);
+  // Gap columns carry no ring: they follow the nearer end's Δ'.
+  std::vector<char> on_ring(offset_.size(), 0);
+  for (int j : ring_cols_) on_ring[j] = 1;
+  for (std::size_t j = 0; j < offset_.size(); ++j)
+    if (!on_ring[j]) offset_[j] = target_[j];
+  ShiftToMinimumZero(ring_cols_, offset_);
+}
+
+CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, double h_guess_m,
+                                      ConjunctionWorkspace& ws) {
+  const auto& spec = model_.problem().ring.structure;
+  CouplingSummary s;
+  std::vector<double> loads(offset_.size()), stiffness(offset_.size());
+  double relaxation = spec.coupling_relaxation, last_change = INFINITY;
+  double h = h_guess_m;
+  for (s.iterations = 1;; ++s.iterations) {
+    c.column_offset_m = offset_;
+    s.balance = SolveRadialBalance(model_, c, applied, h, ws);
+    s.reynolds_solves += s.balance.reynolds_solves;
+    if (!s.balance.converged) {
+      std::ostringstream os;
+      os << "elastic coupling iteration " << s.iterations << ": " << s.balance.message;
+      s.message = os.str();
+      return s;
+    }
+    h = s.balance.h_min_m;
+    NetLoads(ws);
+    Deflect();
+    s.change_m = 0.0;
+    for (int j : ring_cols_) s.change_m = std::max(s.change_m, std::abs(target_[j] - offset_[j]));
+    if (s.change_m <= spec.coupling_tolerance_m) {
+      s.converged = true;
+      break;
+    }
+    if (s.iterations >= spec.max_coupling_iterations) {
+      std::ostringstream os;
+      os << "elastic coupling did not converge in " << s.iterations << " iterations: max |change of Delta| = "
+         << s.change_m << " m > tolerance " << spec.coupling_tolerance_m << " m";
+      s.message = os.str();
+      return s;
+    }
+    // A step that did not shrink the mismatch: halve the later updates.
+    if (s.change_m > 2.0 * last_change) relaxation = std::max(0.5 * relaxation, 1.0 / 64.0);
+    last_change = s.change_m;
+    // Film stiffness per column, −dW_j/dh_m, for a uniform shift of the film
+    // (one more solve; the next radial balance overwrites the workspace).
+    for (std::size_t j = 0; j < loads.size(); ++j) loads[j] = ws.column_load_N_per_m[j] + ws.column_asperity_N_per_m[j];
+    const double dh = 1e-3 * h;
+    const ConjunctionLoads shifted = SolveConjunctionLoads(model_, c, h + dh, false, ws);
+    s.reynolds_solves += shifted.solves;
+    for (std::size_t j = 0; j < loads.size(); ++j)
+      stiffness[j] = std::max(0.0, (loads[j] - ws.column_load_N_per_m[j] - ws.column_asperity_N_per_m[j]) / dh);
+    NewtonUpdate(stiffness, relaxation, h);
+  }
+  // The accepted state: Δ in use, and the ring's answer to its loads.
+  s.delta_min_m = s.deflection_min_m = INFINITY;
+  s.delta_max_m = s.deflection_max_m = -INFINITY;
+  for (int j : ring_cols_) {
+    const double w = rws_.w(j), d = bore_m_[j] - w;
+    s.delta_min_m = std::min(s.delta_min_m, d);
+    s.delta_max_m = std::max(s.delta_max_m, d);
+    s.deflection_min_m = std::min(s.deflection_min_m, w);
+    s.deflection_max_m = std::max(s.deflection_max_m, w);
+  }
+  return s;
+}
+
+void ElasticCoupling::Commit() {
+  rws_.Commit();
+  started_ = true;
+}
+
+}  // namespace ringsim::cycle

@@ -1,0 +1,197 @@
+// The elastic ring coupled to the 2D film through the cycle (SPEC §3, §6;
+// issue 4): in a round bore under uniform loads it is the rigid ring; in a
+// distorted bore it conforms (the film varies far less around the ring
+// than under the rigid ring, and the minimum film is thicker); the cycle is
+// periodic with every step balanced and the coupling converges in a few
+// iterations; an elastic ring with the 1D film is an input error.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "ringsim/common/input_error.hpp"
+#include "ringsim/cycle/elastic_coupling.hpp"
+#include "ringsim/cycle/simulator.hpp"
+#include "ringsim/io/problem_loader.hpp"
+
+namespace ringsim::cycle {
+namespace {
+
+const std::string kSeed = std::string(RINGSIM_PROBLEMS_DIR) + "/seed_engine_1500rpm.toml";
+
+Problem Coarse2D(int phi_nodes, double gap_m) {
+  Problem p = io::LoadProblem(kSeed);
+  p.reynolds.nodes = 30;
+  p.cycle.crank_step_deg = 4.0;  // keeps the suite fast; each step's balance is exact anyway
+  p.film.dimension = FilmDimension::k2D;
+  p.film.phi_nodes = phi_nodes;
+  p.ring.gap_width_m = gap_m;
+  p.ring.structure.elements = 36;
+  p.ring.structure.in_plane_modes = 8;
+  p.ring.structure.out_of_plane_modes = 0;
+  return p;
+}
+
+Problem Elastic(Problem p) {
+  p.ring.structure.model = ring::RingModel::kElastic;
+  return p;
+}
+
+/// Cycle mean over the steps of the film's variation around the ring's
+/// columns, max − min of the columns' minimum film [m].
+double MeanCircumferentialVariation(const CycleResult& r) {
+  double sum = 0.0;
+  for (const auto& col : r.circumferential.h_min_m) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t j = 0; j < col.size(); ++j) {
+      if (r.circumferential.gap_column[j]) continue;
+      lo = std::min(lo, col[j]);
+      hi = std::max(hi, col[j]);
+    }
+    sum += hi - lo;
+  }
+  return sum / r.circumferential.h_min_m.size();
+}
+
+double CycleMinimumFilm(const CycleResult& r) {
+  double h = INFINITY;
+  for (const auto& s : r.steps) h = std::min(h, s.h_min_m);
+  return h;
+}
+
+void ExpectPeriodicAndBalanced(const CycleResult& r, double load_tolerance) {
+  EXPECT_EQ(r.summary.termination, CycleTermination::kPeriodic) << r.summary.message;
+  EXPECT_LE(r.summary.max_balance_residual, load_tolerance);
+  for (const auto& s : r.steps) EXPECT_GE(s.coupling_iterations, 1) << s.crank_deg;
+}
+
+TEST(ElasticCycle, RoundBoreUniformLoadsGiveTheRigidRing) {
+  // SPEC §6: no gap, round bore — every column carries the same load, the
+  // ring sees no net load and stays round.
+  const Problem rigid = Coarse2D(16, 0.0), elastic = Elastic(rigid);
+  const CycleResult a = SimulateCycle(rigid), b = SimulateCycle(elastic);
+  ExpectPeriodicAndBalanced(b, elastic.cycle.load_tolerance);
+  ASSERT_EQ(a.steps.size(), b.steps.size());
+  std::printf("round bore, no gap: FMEP elastic %.6f vs rigid %.6f Pa; %.2f coupling iterations per step\n",
+              b.summary.fmep_Pa, a.summary.fmep_Pa, b.summary.mean_coupling_iterations);
+  EXPECT_NEAR(b.summary.fmep_Pa, a.summary.fmep_Pa, 5e-3 * a.summary.fmep_Pa);
+  double worst_h = 0.0, worst_f = 0.0;
+  for (std::size_t k = 0; k < a.steps.size(); ++k) {
+    const auto &x = a.steps[k], &y = b.steps[k];
+    worst_h = std::max(worst_h, std::abs(y.h_min_m / x.h_min_m - 1.0));
+    worst_f = std::max(worst_f, std::abs(y.friction_N - x.friction_N) / (std::abs(x.friction_N) + 1e-9));
+    EXPECT_LT(std::abs(y.ring_deflection_max_m), 1e-12) << x.crank_deg;
+    EXPECT_LT(std::abs(y.ring_deflection_min_m), 1e-12) << x.crank_deg;
+  }
+  std::printf("  worst step: h_m %.2e, friction %.2e relative\n", worst_h, worst_f);
+  EXPECT_LT(worst_h, 5e-3);
+  EXPECT_LT(worst_f, 5e-3);
+  EXPECT_LE(b.summary.max_coupling_iterations, 2);
+}
+
+TEST(ElasticCycle, RoundBoreWithAGapStaysCloseToTheRigidRing) {
+  // With a gap the columns next to it lose oil sideways and carry less:
+  // the free ends bend out a little, which must not change the answer
+  // beyond SPEC §6's 0.5 %.
+  const Problem rigid = Coarse2D(24, 0.2e-3), elastic = Elastic(rigid);
+  const CycleResult a = SimulateCycle(rigid), b = SimulateCycle(elastic);
+  ExpectPeriodicAndBalanced(b, elastic.cycle.load_tolerance);
+  double w_max = 0.0;
+  for (const auto& s : b.steps) w_max = std::max({w_max, std::abs(s.ring_deflection_max_m), std::abs(s.ring_deflection_min_m)});
+  std::printf("round bore, 0.2 mm gap: FMEP elastic %.4f vs rigid %.4f Pa, h_min %.5f vs %.5f um, "
+              "max |w| %.3g um, %.2f coupling iterations per step\n",
+              b.summary.fmep_Pa, a.summary.fmep_Pa, CycleMinimumFilm(b) * 1e6, CycleMinimumFilm(a) * 1e6,
+              w_max * 1e6, b.summary.mean_coupling_iterations);
+  EXPECT_NEAR(b.summary.fmep_Pa, a.summary.fmep_Pa, 5e-3 * a.summary.fmep_Pa);
+  EXPECT_NEAR(CycleMinimumFilm(b), CycleMinimumFilm(a), 5e-3 * CycleMinimumFilm(a));
+}
+
+class DistortedBore : public ::testing::TestWithParam<ring::RingIntegrator> {};
+
+TEST_P(DistortedBore, ElasticRingConforms) {
+  Problem rigid = Coarse2D(24, 0.2e-3);
+  // Motored (1 bar): the coupling does not converge yet near firing TDC
+  // (docs/theory.md, "Elastic ring in the cycle").
+  rigid.cylinder_pressure.source = CylinderPressureSource::kConstant;
+  rigid.cylinder_pressure.constant_Pa = 1e5;
+  rigid.bore.orders = {2};
+  const double a2 = 2e-6;  // 2 µm ovality, more than the film
+  rigid.bore.cos_m = {a2};
+  rigid.bore.sin_m = {0.0};
+  Problem elastic = Elastic(rigid);
+  elastic.ring.structure.integrator = GetParam();
+  // Without the ring's inertia the dead centres need damped updates.
+  if (GetParam() == ring::RingIntegrator::kQuasiStatic) elastic.ring.structure.coupling_relaxation = 0.5;
+  const CycleResult a = SimulateCycle(rigid), b = SimulateCycle(elastic);
+  ExpectPeriodicAndBalanced(b, elastic.cycle.load_tolerance);
+  const double var_rigid = MeanCircumferentialVariation(a), var_elastic = MeanCircumferentialVariation(b);
+  std::printf("order-2 bore 2 um, motored (%s): film variation around the ring %.4f um elastic vs %.4f um rigid; "
+              "min film %.4f vs %.4f um; FMEP %.1f vs %.1f Pa; %.2f coupling iterations per step (max %d)\n",
+              GetParam() == ring::RingIntegrator::kNewmark ? "newmark" : "quasi-static", var_elastic * 1e6,
+              var_rigid * 1e6, CycleMinimumFilm(b) * 1e6, CycleMinimumFilm(a) * 1e6, b.summary.fmep_Pa,
+              a.summary.fmep_Pa, b.summary.mean_coupling_iterations, b.summary.max_coupling_iterations);
+  EXPECT_LT(var_elastic, 0.1 * var_rigid);
+  EXPECT_GT(CycleMinimumFilm(b), 2.0 * CycleMinimumFilm(a));
+  // Newton on Δ: a few balances per step; the quasi-static ring with its
+  // damped updates (relaxation ½, linear convergence) needs more.
+  EXPECT_LT(b.summary.mean_coupling_iterations, GetParam() == ring::RingIntegrator::kNewmark ? 4.0 : 12.0);
+  // The ring bends by about the distortion: Δ's range shrinks from 2 a_2.
+  for (const auto& s : b.steps) {
+    EXPECT_GT(s.ring_deflection_max_m - s.ring_deflection_min_m, 1.5 * a2) << s.crank_deg;
+    EXPECT_LT(s.delta_max_m - s.delta_min_m, 0.5 * a2) << s.crank_deg;
+  }
+  for (const auto& s : a.steps) EXPECT_NEAR(s.delta_max_m - s.delta_min_m, 2.0 * a2, 0.1 * a2) << s.crank_deg;
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, DistortedBore,
+                         ::testing::Values(ring::RingIntegrator::kNewmark, ring::RingIntegrator::kQuasiStatic));
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ElasticCycle, ElasticRingWithThe1DFilmIsAnInputError) {
+  std::string text = ReadFile(kSeed);
+  const auto at = text.find("[ring]\n");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 7, "model = \"elastic\"\n");
+  try {
+    io::ParseProblem(text, "elastic_1d.toml", RINGSIM_PROBLEMS_DIR);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "ring.model") << e.what();
+    EXPECT_NE(std::string(e.what()).find("conjunction = \"2d\""), std::string::npos) << e.what();
+  }
+  // Assembled in code: the problem's rules and the simulator say the same.
+  Problem p = io::LoadProblem(kSeed);
+  p.ring.structure.model = ring::RingModel::kElastic;
+  std::string why;
+  EXPECT_FALSE(p.IsValid(&why));
+  EXPECT_NE(why.find("conjunction = \"2d\""), std::string::npos) << why;
+  EXPECT_THROW(SimulateCycle(p), InputError);
+}
+
+TEST(ElasticCycle, BoreTableIsRejectedAndOrdersMapByIndex) {
+  BoreSpec bore;
+  bore.orders = {4, 2};
+  bore.cos_m = {1e-6, 2e-6};
+  bore.sin_m = {0.5e-6, 0.0};
+  const ring::BoreShape shape = RingBoreShape(bore);
+  ASSERT_EQ(shape.cos_m.size(), 3u);
+  EXPECT_EQ(shape.cos_m[0], 2e-6);
+  EXPECT_EQ(shape.cos_m[2], 1e-6);
+  EXPECT_EQ(shape.sin_m[2], 0.5e-6);
+  for (double phi : {0.0, 0.7, 2.1, 4.0}) EXPECT_NEAR(shape.Deviation_m(phi), bore.Deviation_m(phi), 1e-18);
+  bore.table_phi_rad = {0.0, 3.0};
+  bore.table_deviation_m = {0.0, 1e-6};
+  EXPECT_THROW(RingBoreShape(bore), InputError);
+}
+
+}  // namespace
+}  // namespace ringsim::cycle
