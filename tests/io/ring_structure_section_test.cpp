@@ -20,7 +20,9 @@ using testing::Replace;
 std::string WithStructure(const std::string& keys, const std::string& model = "") {
   std::string text = model.empty() ? kMinimal : Replace(kMinimal, "tangential_tension_N = 12\n",
                                                         "tangential_tension_N = 12\nmodel = " + model + "\n");
-  return text + "[ring.structure]\n" + keys;
+  // The elastic ring needs the 2D film (SPEC §6; a [solver] table after the keys).
+  const std::string solver = model == "\"elastic\"" ? "[solver]\nconjunction = \"2d\"\n" : "";
+  return text + "[ring.structure]\n" + keys + solver;
 }
 
 void ExpectRejected(const std::string& text, int line, std::initializer_list<std::string> parts) {
@@ -38,7 +40,9 @@ TEST(RingStructureSection, DefaultsAreTheStructDefaults) {
 TEST(RingStructureSection, ReadsEveryKeyInSi) {
   const auto p = ParseProblem(WithStructure("elements = 96\nin_plane_modes = 12\nout_of_plane_modes = 8\n"
                                             "damping_ratio = 0.05\n"
-                                            "integrator = \"quasi_static\"\n",
+                                            "integrator = \"quasi_static\"\n"
+                                            "coupling_tolerance_nm = 2.5\nmax_coupling_iterations = 7\n"
+                                            "coupling_relaxation = 0.5\n",
                                             "\"elastic\""),
                               "ok.toml", kDataDir);
   const auto& s = p.ring.structure;
@@ -48,6 +52,9 @@ TEST(RingStructureSection, ReadsEveryKeyInSi) {
   EXPECT_EQ(s.out_of_plane_modes, 8);
   EXPECT_EQ(s.damping_ratio, 0.05);
   EXPECT_EQ(s.integrator, ring::RingIntegrator::kQuasiStatic);
+  EXPECT_DOUBLE_EQ(s.coupling_tolerance_m, 2.5e-9);
+  EXPECT_EQ(s.max_coupling_iterations, 7);
+  EXPECT_EQ(s.coupling_relaxation, 0.5);
 }
 
 TEST(RingStructureSection, WrittenBackTheSame) {
