@@ -147,11 +147,13 @@ std::string ProblemDocument::TextFor(const std::string& target_dir) const {
 double ProblemDocument::Number(std::string_view path) const {
   const toml::table root = ParseOrThrow(text_, file_label_);
   const toml::node* node = root.at_path(path).node();
+  // Outlives the branch: `node` may point into it when the error below names its line.
+  toml::table defaults;
   if (node == nullptr) {
     RejectMissingElement(root, path, file_label_);
     // Absent from the file: the loader's default, as ToToml writes it.
     const std::string full = ToToml(Build());
-    const toml::table defaults = ParseOrThrow(full, file_label_ + " (with defaults)");
+    defaults = ParseOrThrow(full, file_label_ + " (with defaults)");
     node = defaults.at_path(path).node();
     if (node == nullptr)
       throw InputError(file_label_, 0, std::string(path),
