@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
+#include <string>
 
 #include "ringsim/common/input_error.hpp"
 #include "study_section.hpp"
@@ -16,6 +18,10 @@ namespace {
 using detail::Document;
 using detail::Section;
 using Entry = detail::TableEntry;
+
+// A grid is built in memory before the first run: beyond this many points a
+// typo (count = 1e9) would exhaust memory instead of reporting the mistake.
+constexpr std::int64_t kMaxSweepPoints = 1'000'000;
 
 // One axis: explicit values, or lower/upper/count spaced linearly or in log.
 std::vector<double> ReadAxisValues(const Entry& entry) {
@@ -43,6 +49,9 @@ std::vector<double> ReadAxisValues(const Entry& entry) {
     s.Fail("lower", s.Written("lower") + " must be below upper = " + detail::FormatNumber(upper));
   const auto count = s.Integer("count", 1);
   if (!count) s.Fail("count", "missing required key (the number of values, ≥ 1)");
+  if (*count > kMaxSweepPoints)
+    s.Fail("count", s.Written("count") + " must be <= " + std::to_string(kMaxSweepPoints) +
+                        " (the most points a sweep runs)");
   bool log_scale = false;
   s.ReadBool("log_scale", &log_scale);
   if (log_scale && !(lower > 0.0)) s.Fail("log_scale", "needs lower > 0, but lower = " + s.Written("lower"));
@@ -102,6 +111,15 @@ inverse::SweepStudy ReadSweepSection(const ProblemDocument& document) {
       study.paths.push_back(path);
       values.push_back(ReadAxisValues(e));
     }
+    double grid_points = 1.0;  // a double: the product of the counts may overflow an integer
+    std::string product;
+    for (const auto& axis : values) {
+      grid_points *= static_cast<double>(axis.size());
+      product += (product.empty() ? "" : " × ") + std::to_string(axis.size());
+    }
+    if (grid_points > static_cast<double>(kMaxSweepPoints))
+      sweep.Fail("axis", "the grid has " + product + " points; at most " + std::to_string(kMaxSweepPoints) +
+                             " (the most points a sweep runs)");
     study.points = inverse::FullFactorial(values);
   } else {
     std::vector<std::vector<std::pair<std::string, double>>> listed;
