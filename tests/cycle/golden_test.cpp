@@ -65,7 +65,7 @@ TEST(Golden, SimulateSeedEngine1500rpm) {
   const auto gold = nlohmann::json::parse(in);
   const double rel = gold["tolerances"]["relative"];
   const auto& abs = gold["tolerances"]["absolute"];
-  EXPECT_EQ(now["summary"]["cycles_to_periodic"], gold["summary"]["cycles_to_periodic"]);
+  EXPECT_EQ(now["summary"]["cycles_to_periodic"].get<int>(), gold["summary"]["cycles_to_periodic"].get<int>());
   for (const char* k : {"cycle_mean_power_W", "fmep_Pa"})
     EXPECT_REL_NEAR(now["summary"][k].get<double>(), gold["summary"][k].get<double>(), rel) << k;
   for (const auto& [stroke, values] : gold["strokes"].items())
