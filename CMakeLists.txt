@@ -3,7 +3,11 @@ project(ringsim VERSION 0.1.0 LANGUAGES CXX)
 
 option(RINGSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RINGSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs in bench/" OFF)
-option(RINGSIM_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+# Sanitizers: a list of -fsanitize= names, e.g. "address;undefined" (ON is
+# that pair, OFF or "" none). LeakSanitizer comes with ASan on Linux. Any
+# finding aborts the process (-fno-sanitize-recover), so a test fails on it.
+set(RINGSIM_SANITIZE "OFF" CACHE STRING "Sanitizers to build with: a list such as address;undefined (ON = both, OFF = none)")
+option(RINGSIM_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -32,10 +36,7 @@ endif()
 add_library(ringsim_warnings INTERFACE)
 target_compile_features(ringsim_warnings INTERFACE cxx_std_20)
 target_compile_options(ringsim_warnings INTERFACE -Wall -Wextra -Wpedantic)
-if(RINGSIM_SANITIZE)
-  target_compile_options(ringsim_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(ringsim_warnings INTERFACE -fsanitize=address,undefined)
-endif()
+include(cmake/sanitizers.cmake)
 
 # The library: one source folder per module (src/ mirrors include/ringsim/).
 file(GLOB_RECURSE RINGSIM_CORE_SOURCES CONFIGURE_DEPENDS
@@ -86,4 +87,7 @@ if(RINGSIM_BUILD_TESTS)
 endif()
 if(RINGSIM_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(RINGSIM_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
