@@ -42,6 +42,12 @@ void ElasticRestingOilContent(const ConjunctionModel& model, double h_min_m, dou
 
 namespace {
 
+// Halvings of a Newton step before a trial is accepted even if its mismatch
+// did not fall (the iteration cap then ends the step with a solver error),
+// and of the diagonal Newton's step before the modal Newton takes over.
+constexpr int kMaxHalvings = 12;
+constexpr int kDiagonalHalvings = 3;
+
 ring::ElasticRing MakeRing(const ConjunctionModel& model, double dt_s) {
   const Problem& p = model.problem();
   if (!model.two_d())
@@ -80,6 +86,8 @@ ElasticCoupling::ElasticCoupling(const ConjunctionModel& model, double dt_s)
   for (int j = 0; j < nphi; ++j) bore_m_[j] = p.bore.Deviation_m(phi[j]);
   offset_.assign(nphi, 0.0);  // the first step starts from a ring that follows the bore
   target_.assign(nphi, 0.0);
+  base_offset_.assign(nphi, 0.0);
+  direction_.assign(nphi, 0.0);
   q_r_.setZero(nphi);
   const auto& basis = ring_.basis();
   const int n = static_cast<int>(ring_cols_.size()), m = basis.in_plane_count();
@@ -116,7 +124,7 @@ void ElasticCoupling::Deflect() {
   ShiftToMinimumZero(ring_cols_, target_);
 }
 
-void ElasticCoupling::NewtonUpdate(const std::vector<double>& stiffness, double relaxation, double h_min_m) {
+void ElasticCoupling::NewtonDirection(const std::vector<double>& stiffness, double h_min_m) {
   // F(Δ) = Δ − Δ'(Δ) = 0 on the ring's columns. Linearised: a change δ of Δ
   // moves the column loads by −k (δ + δh_m) with δh_m = −Σkδ/Σk (the radial
   // balance), the ring's loads by s (I − 1ℓᵀ/Σℓ) K (I − 1kᵀ/Σk) δ, and w by
@@ -153,19 +161,60 @@ void ElasticCoupling::NewtonUpdate(const std::vector<double>& stiffness, double 
   // steeper in contact), so no column's film h_m + Δ_j may shrink by more
   // than half or grow by more than three times itself in one update; the
   // whole step is scaled (its direction kept).
-  double t = relaxation;
+  double t = 1.0;
   for (int r = 0; r < n; ++r) {
     const double film = h_min_m + offset_[ring_cols_[r]];
     if (delta(r) < 0.0) t = std::min(t, 0.5 * film / -delta(r));
     if (delta(r) > 0.0) t = std::min(t, 3.0 * film / delta(r));
   }
-  for (int r = 0; r < n; ++r) offset_[ring_cols_[r]] += t * delta(r);
-  // Gap columns carry no ring: they follow the nearer end's Δ'.
-  std::vector<char> on_ring(offset_.size(), 0);
-  for (int j : ring_cols_) on_ring[j] = 1;
-  for (std::size_t j = 0; j < offset_.size(); ++j)
-    if (!on_ring[j]) offset_[j] = target_[j];
+  // The line search starts from this Δ; the gap columns (no ring) move
+  // toward the nearer end's Δ' along with it, so that a vanishing step gives
+  // back this very film.
+  base_offset_ = offset_;
+  for (std::size_t j = 0; j < offset_.size(); ++j) direction_[j] = target_[j] - offset_[j];
+  for (int r = 0; r < n; ++r) direction_[ring_cols_[r]] = t * delta(r);
+}
+
+void ElasticCoupling::StepAlong(double fraction) {
+  for (std::size_t j = 0; j < offset_.size(); ++j) offset_[j] = base_offset_[j] + fraction * direction_[j];
   ShiftToMinimumZero(ring_cols_, offset_);
+}
+
+bool ElasticCoupling::Evaluate(ConjunctionCondition& c, double applied, double& h, ConjunctionWorkspace& ws,
+                               CouplingSummary& s) {
+  c.column_offset_m = offset_;
+  s.balance = SolveRadialBalance(model_, c, applied, h, ws);
+  s.reynolds_solves += s.balance.reynolds_solves;
+  if (!s.balance.converged) {
+    std::ostringstream os;
+    os << "elastic coupling iteration " << s.iterations << ": " << s.balance.message;
+    s.message = os.str();
+    return false;
+  }
+  h = s.balance.h_min_m;
+  NetLoads(ws);
+  Deflect();
+  s.change_m = 0.0;
+  for (int j : ring_cols_) s.change_m = std::max(s.change_m, std::abs(target_[j] - offset_[j]));
+  return true;
+}
+
+void ElasticCoupling::OffsetFromModes(const Eigen::VectorXd& zeta) {
+  const auto& w = ring_.basis().w();
+  for (std::size_t j = 0; j < offset_.size(); ++j)
+    offset_[j] = bore_m_[j] - w.row(static_cast<Eigen::Index>(j)).head(zeta.size()).dot(zeta);
+  ShiftToMinimumZero(ring_cols_, offset_);
+}
+
+Eigen::VectorXd ElasticCoupling::ModesFromOffset() const {
+  // Least squares on the ring's columns: bore − Δ = W ζ + c (the shift).
+  const int n = static_cast<int>(ring_cols_.size()), m = static_cast<int>(w_ring_.cols());
+  Eigen::MatrixXd a(n, m + 1);
+  Eigen::VectorXd b(n);
+  a.leftCols(m) = w_ring_;
+  a.col(m).setOnes();
+  for (int r = 0; r < n; ++r) b(r) = bore_m_[ring_cols_[r]] - offset_[ring_cols_[r]];
+  return a.colPivHouseholderQr().solve(b).head(m);
 }
 
 CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, double h_guess_m,
@@ -173,23 +222,24 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
   const auto& spec = model_.problem().ring.structure;
   CouplingSummary s;
   std::vector<double> loads(offset_.size()), stiffness(offset_.size());
-  double relaxation = spec.coupling_relaxation, last_change = INFINITY;
+  const int m = static_cast<int>(w_ring_.cols());
+  // Backtracking line search on max_j |Δ'_j − Δ_j|: the film's stiffness
+  // times the ring's compliance is 1e2 at a micron of film and 1e4 in
+  // asperity contact (docs/theory.md), so a Newton step from an inexact
+  // Jacobian can overshoot; a trial whose mismatch is not below the last
+  // accepted one is withdrawn and the step halved. When halving cannot
+  // reduce it (the diagonal film Jacobian gives no descent: thin films near
+  // firing TDC), the rest of the step is a Newton iteration on the modal
+  // coordinates, Δ(ζ) = bore − Wζ, with the Jacobian of ζ'(ζ) − ζ by finite
+  // differences (one balance per kept in-plane mode; not counted as
+  // coupling iterations, their solves are in reynolds_solves).
+  double accepted_change = INFINITY, fraction = 0.0, accepted_h = h_guess_m;
+  int halvings = 0;
+  bool modal = false;
+  Eigen::VectorXd zeta_base, zeta_step, zeta;
   double h = h_guess_m;
   for (s.iterations = 1;; ++s.iterations) {
-    c.column_offset_m = offset_;
-    s.balance = SolveRadialBalance(model_, c, applied, h, ws);
-    s.reynolds_solves += s.balance.reynolds_solves;
-    if (!s.balance.converged) {
-      std::ostringstream os;
-      os << "elastic coupling iteration " << s.iterations << ": " << s.balance.message;
-      s.message = os.str();
-      return s;
-    }
-    h = s.balance.h_min_m;
-    NetLoads(ws);
-    Deflect();
-    s.change_m = 0.0;
-    for (int j : ring_cols_) s.change_m = std::max(s.change_m, std::abs(target_[j] - offset_[j]));
+    if (!Evaluate(c, applied, h, ws, s)) return s;
     if (s.change_m <= spec.coupling_tolerance_m) {
       s.converged = true;
       break;
@@ -201,9 +251,81 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
       s.message = os.str();
       return s;
     }
-    // A step that did not shrink the mismatch: halve the later updates.
-    if (s.change_m > 2.0 * last_change) relaxation = std::max(0.5 * relaxation, 1.0 / 64.0);
-    last_change = s.change_m;
+    // The diagonal Newton's step, halved a few times, gives no descent, or
+    // an accepted step gained under 10 %: the modal Newton takes over.
+    const bool stuck = !modal && m > 0 &&
+                       ((s.change_m >= accepted_change && halvings >= kDiagonalHalvings) ||
+                        (s.change_m < accepted_change && s.change_m > 0.9 * accepted_change));
+    if (stuck) {
+      if (s.change_m >= accepted_change) offset_ = base_offset_;  // back to the accepted Δ
+      modal = true;
+      accepted_change = INFINITY;
+      halvings = 0;
+      zeta = ModesFromOffset();
+      OffsetFromModes(zeta);
+      h = accepted_h;
+      continue;
+    }
+    if (s.change_m >= accepted_change) {
+      if (halvings < kMaxHalvings) {
+        ++halvings;
+        fraction *= 0.5;
+        h = accepted_h;
+        if (modal) {
+          zeta = zeta_base + fraction * zeta_step;
+          OffsetFromModes(zeta);
+        } else {
+          StepAlong(fraction);
+        }
+        continue;
+      }
+    }
+    accepted_change = s.change_m;
+    accepted_h = h;
+    halvings = 0;
+    if (modal) {
+      // G(ζ) = ζ' − ζ with ζ' the ring's answer; J = dζ'/dζ − I by forward
+      // differences, each probe moving the film by 1e-3 h_m at most.
+      zeta_base = zeta;
+      base_offset_ = offset_;
+      const Eigen::VectorXd g = rws_.trial.q.head(m) - zeta_base;
+      Eigen::MatrixXd jac(m, m);
+      CouplingSummary probe;
+      for (int k = 0; k < m; ++k) {
+        const double reach = w_ring_.col(k).cwiseAbs().maxCoeff();
+        const double eps = reach > 0.0 ? 1e-3 * accepted_h / reach : 1e-12;
+        Eigen::VectorXd zk = zeta_base;
+        zk(k) += eps;
+        OffsetFromModes(zk);
+        double hk = accepted_h;
+        probe.iterations = s.iterations;
+        probe.reynolds_solves = 0;
+        const bool ok = Evaluate(c, applied, hk, ws, probe);
+        s.reynolds_solves += probe.reynolds_solves;
+        if (!ok) {
+          s.balance = probe.balance;
+          s.message = probe.message;
+          return s;
+        }
+        jac.col(k) = (rws_.trial.q.head(m) - zeta_base - g) / eps;
+        jac(k, k) -= 1.0;
+      }
+      zeta_step = jac.partialPivLu().solve(-g);
+      // The same trust region as the diagonal step: no film halves or
+      // triples in one update (w = Wζ moves Δ by −W δζ).
+      const Eigen::VectorXd moved = -(w_ring_ * zeta_step);
+      double t = 1.0;
+      for (int r = 0; r < static_cast<int>(ring_cols_.size()); ++r) {
+        const double film = accepted_h + base_offset_[ring_cols_[r]];
+        if (moved(r) < 0.0) t = std::min(t, 0.5 * film / -moved(r));
+        if (moved(r) > 0.0) t = std::min(t, 3.0 * film / moved(r));
+      }
+      fraction = t;
+      h = accepted_h;
+      zeta = zeta_base + fraction * zeta_step;
+      OffsetFromModes(zeta);
+      continue;
+    }
     // Film stiffness per column, −dW_j/dh_m, for a uniform shift of the film
     // (one more solve; the next radial balance overwrites the workspace).
     for (std::size_t j = 0; j < loads.size(); ++j) loads[j] = ws.column_load_N_per_m[j] + ws.column_asperity_N_per_m[j];
@@ -212,7 +334,9 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
     s.reynolds_solves += shifted.solves;
     for (std::size_t j = 0; j < loads.size(); ++j)
       stiffness[j] = std::max(0.0, (loads[j] - ws.column_load_N_per_m[j] - ws.column_asperity_N_per_m[j]) / dh);
-    NewtonUpdate(stiffness, relaxation, h);
+    NewtonDirection(stiffness, h);
+    fraction = spec.coupling_relaxation;
+    StepAlong(fraction);
   }
   // The accepted state: Δ in use, and the ring's answer to its loads.
   s.delta_min_m = s.deflection_min_m = INFINITY;

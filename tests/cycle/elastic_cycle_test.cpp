@@ -113,8 +113,7 @@ class DistortedBore : public ::testing::TestWithParam<ring::RingIntegrator> {};
 
 TEST_P(DistortedBore, ElasticRingConforms) {
   Problem rigid = Coarse2D(24, 0.2e-3);
-  // Motored (1 bar): the coupling does not converge yet near firing TDC
-  // (docs/theory.md, "Elastic ring in the cycle").
+  // Motored (1 bar): the film stays hydrodynamic (the fired case is below).
   rigid.cylinder_pressure.source = CylinderPressureSource::kConstant;
   rigid.cylinder_pressure.constant_Pa = 1e5;
   rigid.bore.orders = {2};
@@ -148,6 +147,41 @@ TEST_P(DistortedBore, ElasticRingConforms) {
 
 INSTANTIATE_TEST_SUITE_P(Integrators, DistortedBore,
                          ::testing::Values(ring::RingIntegrator::kNewmark, ring::RingIntegrator::kQuasiStatic));
+
+TEST(ElasticCycle, FiredDistortedBoreConvergesThroughFiringTdc) {
+  // The seed's firing cylinder pressure with a 2 µm order-2 + 1 µm order-4
+  // bore: near firing TDC the film is a few tens of nm, the asperities
+  // carry most of the gas load and the film's stiffness times the ring's
+  // compliance reaches 1e4, where the diagonal-film Newton alone stalls;
+  // the modal Newton (finite-difference Jacobian) must carry every step.
+  Problem rigid = Coarse2D(24, 0.2e-3);
+  rigid.bore.orders = {2, 4};
+  rigid.bore.cos_m = {2e-6, 1e-6};
+  rigid.bore.sin_m = {0.0, 0.5e-6};
+  const Problem elastic = Elastic(rigid);
+  const CycleResult a = SimulateCycle(rigid), b = SimulateCycle(elastic);
+  ExpectPeriodicAndBalanced(b, elastic.cycle.load_tolerance);
+  const double var_rigid = MeanCircumferentialVariation(a), var_elastic = MeanCircumferentialVariation(b);
+  double peak_gas = 0.0, h_at_peak = 0.0;
+  for (const auto& s : b.steps)
+    if (s.cylinder_Pa > peak_gas) {
+      peak_gas = s.cylinder_Pa;
+      h_at_peak = s.h_min_m;
+    }
+  std::printf("fired, order-2 + order-4 bore: film variation around the ring %.4f um elastic vs %.4f um rigid; "
+              "min film %.4f vs %.4f um (%.4f um at peak gas pressure %.1f bar); FMEP %.1f vs %.1f Pa; "
+              "%.2f coupling iterations per step (max %d)\n",
+              var_elastic * 1e6, var_rigid * 1e6, CycleMinimumFilm(b) * 1e6, CycleMinimumFilm(a) * 1e6,
+              h_at_peak * 1e6, peak_gas * 1e-5, b.summary.fmep_Pa, a.summary.fmep_Pa,
+              b.summary.mean_coupling_iterations, b.summary.max_coupling_iterations);
+  EXPECT_GT(peak_gas, 30e5);  // really fired
+  EXPECT_LT(h_at_peak, 0.1e-6);  // and in mixed lubrication there
+  EXPECT_LT(var_elastic, 0.2 * var_rigid);
+  for (const auto& s : b.steps) {
+    EXPECT_TRUE(std::isfinite(s.friction_N)) << s.crank_deg;
+    EXPECT_LT(s.delta_max_m - s.delta_min_m, 1.5e-6) << s.crank_deg;  // rigid: 2 (a_2 + a_4) ≈ 6 µm
+  }
+}
 
 std::string ReadFile(const std::string& path) {
   std::ifstream in(path);

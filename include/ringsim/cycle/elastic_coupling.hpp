@@ -69,7 +69,18 @@ class ElasticCoupling {
  private:
   void NetLoads(const ConjunctionWorkspace& ws);
   void Deflect();
-  void NewtonUpdate(const std::vector<double>& stiffness, double relaxation, double h_min_m);
+  /// Radial balance at Δ (offsets()), the ring's answer and the mismatch
+  /// into `s`; false (s.message set) when the balance fails.
+  bool Evaluate(ConjunctionCondition& c, double applied_N_per_m, double& h_m, ConjunctionWorkspace& ws,
+                CouplingSummary& s);
+  /// Δ = bore − W ζ on every column, shifted to min 0 over the ring.
+  void OffsetFromModes(const Eigen::VectorXd& zeta);
+  /// The ζ whose W ζ (plus a constant) fits bore − Δ on the ring's columns.
+  Eigen::VectorXd ModesFromOffset() const;
+  /// The Newton step from Δ (offsets()) into direction_, from base_offset_.
+  void NewtonDirection(const std::vector<double>& stiffness, double h_min_m);
+  /// Δ = base_offset_ + fraction · direction_, shifted to min 0.
+  void StepAlong(double fraction);
 
   const ConjunctionModel& model_;
   ring::ElasticRing ring_;
@@ -80,6 +91,7 @@ class ElasticCoupling {
   std::vector<double> bore_m_;     ///< R_b − R_0 at every column [m]
   std::vector<double> offset_;     ///< Δ in use [m]
   std::vector<double> target_;     ///< Δ' = bore − w shifted [m]
+  std::vector<double> base_offset_, direction_;  ///< the line search's start and Newton step [m]
   Eigen::VectorXd q_r_, empty_;    ///< net radial load per neutral-axis length [N/m]
   Eigen::MatrixXd w_ring_;         ///< in-plane mode shapes w at the ring's columns
   Eigen::VectorXd length_ring_;    ///< ℓ at the ring's columns [m]
