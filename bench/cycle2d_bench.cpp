@@ -7,6 +7,8 @@
 // beside it.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include "cycle_timing.hpp"
 #include "ringsim/io/problem_loader.hpp"
 
@@ -27,6 +29,31 @@ void BM_Cycle2DJfo(benchmark::State& state) { RunCycle2D(state, ringsim::reynold
 void BM_Cycle2DSwiftStieber(benchmark::State& state) {
   RunCycle2D(state, ringsim::reynolds::Cavitation::kSwiftStieber);
 }
+
+// Issue 4 target: the elastic ring coupled to the 2D film, a cycle at 0.5°
+// on 200 × 180 film nodes with ≥ 20 ring modes in ≤ 30 s.
+// problems/bore_distortion_2d_elastic.toml (fired, 2 + 1 µm bore, 48
+// elements) with the step, film grid and in-plane modes of the Args
+// {nodes, phi_nodes, modes}; coupling_iterations_per_step beside the time.
+// With 20 in-plane modes the static start at 0° does not converge yet
+// (docs/theory.md, "Elastic ring in the cycle"): the last Args reports the
+// solver error.
+void BM_CycleElastic2D(benchmark::State& state) {
+  ringsim::cycle::Problem p = ringsim::io::LoadProblem(RINGSIM_PROBLEMS_DIR "/bore_distortion_2d_elastic.toml");
+  p.cycle.crank_step_deg = 0.5;
+  p.reynolds.nodes = static_cast<int>(state.range(0));
+  p.film.phi_nodes = static_cast<int>(state.range(1));
+  p.ring.structure.in_plane_modes = static_cast<int>(state.range(2));
+  p.ring.structure.elements = std::max(p.ring.structure.elements, 4 * static_cast<int>(state.range(2)));
+  double iterations = 0.0, runs = 0.0;
+  ringsim::bench::TimeCycles(state, p, [&](const ringsim::cycle::CycleResult& r) {
+    iterations += r.summary.mean_coupling_iterations;
+    runs += 1.0;
+  });
+  state.counters["coupling_iterations_per_step"] = iterations / runs;
+}
+
+BENCHMARK(BM_CycleElastic2D)->Args({40, 48, 12})->Args({100, 90, 12})->Args({200, 180, 12})->Args({200, 180, 20})->Iterations(1)->Unit(benchmark::kSecond);
 
 BENCHMARK(BM_Cycle2DJfo)->Args({50, 45})->Args({100, 90})->Args({200, 180})->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Cycle2DSwiftStieber)->Args({50, 45})->Args({100, 90})->Iterations(1)->Unit(benchmark::kSecond);

@@ -4,16 +4,25 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <exception>
 
 #include "ringsim/cycle/simulator.hpp"
 
 namespace ringsim::bench {
 
-inline void TimeCycles(benchmark::State& state, const cycle::Problem& p) {
+/// `each` (optional) sees every run's result, for a benchmark's own counters.
+template <typename Each = void (*)(const cycle::CycleResult&)>
+inline void TimeCycles(benchmark::State& state, const cycle::Problem& p, Each each = [](const cycle::CycleResult&) {}) {
   const double steps_per_cycle = std::round(720.0 / p.cycle.crank_step_deg);
   double cycles = 0.0, solves = 0.0, runs = 0.0;
   for (auto _ : state) {
-    const auto r = cycle::SimulateCycle(p);
+    cycle::CycleResult r;
+    try {
+      r = cycle::SimulateCycle(p);
+    } catch (const std::exception& e) {  // a solver error is a result to report, not a crash
+      state.SkipWithError(e.what());
+      break;
+    }
     // Cycles simulated, counted in crank steps: the cycles until periodic
     // plus the one step of the next cycle that proves it (counting that
     // step as a whole cycle would flatter the time per cycle by ~1.5×).
@@ -22,6 +31,7 @@ inline void TimeCycles(benchmark::State& state, const cycle::Problem& p) {
     solves += r.summary.mean_reynolds_solves;
     runs += 1.0;
     benchmark::DoNotOptimize(r.summary.fmep_Pa);
+    each(r);
   }
   state.counters["cycles_per_run"] = cycles / runs;
   // Seconds per simulated cycle (kIsRate|kInvert divides elapsed time by the count).

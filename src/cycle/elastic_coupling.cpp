@@ -312,13 +312,14 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
       }
       zeta_step = jac.partialPivLu().solve(-g);
       // The same trust region as the diagonal step: no film halves or
-      // triples in one update (w = Wζ moves Δ by −W δζ).
-      const Eigen::VectorXd moved = -(w_ring_ * zeta_step);
+      // triples in one update, measured on Δ after the shift to min 0 (a
+      // near-uniform part of Wδζ, the split ring opening, moves no film).
+      OffsetFromModes(zeta_base + zeta_step);
       double t = 1.0;
-      for (int r = 0; r < static_cast<int>(ring_cols_.size()); ++r) {
-        const double film = accepted_h + base_offset_[ring_cols_[r]];
-        if (moved(r) < 0.0) t = std::min(t, 0.5 * film / -moved(r));
-        if (moved(r) > 0.0) t = std::min(t, 3.0 * film / moved(r));
+      for (int j : ring_cols_) {
+        const double film = accepted_h + base_offset_[j], moved = offset_[j] - base_offset_[j];
+        if (moved < 0.0) t = std::min(t, 0.5 * film / -moved);
+        if (moved > 0.0) t = std::min(t, 3.0 * film / moved);
       }
       fraction = t;
       h = accepted_h;

@@ -12,10 +12,13 @@
 #include <fstream>
 #include <sstream>
 
+#include <Eigen/Dense>
+
 #include "ringsim/common/input_error.hpp"
 #include "ringsim/cycle/elastic_coupling.hpp"
 #include "ringsim/cycle/simulator.hpp"
 #include "ringsim/io/problem_loader.hpp"
+#include "ringsim/ring/section_properties.hpp"
 
 namespace ringsim::cycle {
 namespace {
@@ -147,6 +150,76 @@ TEST_P(DistortedBore, ElasticRingConforms) {
 
 INSTANTIATE_TEST_SUITE_P(Integrators, DistortedBore,
                          ::testing::Values(ring::RingIntegrator::kNewmark, ring::RingIntegrator::kQuasiStatic));
+
+/// Least-squares cos nφ coefficient of `values` over the ring's columns
+/// (with a constant and the sin nφ term, so an offset cannot leak in).
+double CosineCoefficient(const CircumferentialResult& c, const std::vector<double>& values, int n) {
+  Eigen::MatrixXd a(0, 3);
+  Eigen::VectorXd b(0);
+  for (std::size_t j = 0; j < values.size(); ++j) {
+    if (c.gap_column[j]) continue;
+    a.conservativeResize(a.rows() + 1, 3);
+    b.conservativeResize(b.rows() + 1);
+    a.row(a.rows() - 1) << 1.0, std::cos(n * c.phi_rad[j]), std::sin(n * c.phi_rad[j]);
+    b(b.rows() - 1) = values[j];
+  }
+  return a.colPivHouseholderQr().solve(b)(1);
+}
+
+TEST(ElasticCycle, ConformabilityFollowsTheClosedFormCosineResponse) {
+  // SPEC §6: a ring under a cos nφ radial load q_n bends by
+  // w_n = q_n R⁴/(EI (n² − 1)²). In a 1 µm order-3 bore the film loads the
+  // ring with exactly the q_3 that bends it to follow the bore: at every
+  // hydrodynamic step of the cycle (no asperity load, mid-stroke) the cos 3φ
+  // part of the ring's deflection must answer the cos 3φ part of the film's
+  // load as the closed form says. The ring is split: its free ends make it
+  // more compliant than the closed ring of the formula (the ratio ≥ 1) and
+  // couple the orders near the gap, so the ratio must be near 1, above it.
+  Problem rigid = Coarse2D(48, 0.05e-3);
+  rigid.cylinder_pressure.source = CylinderPressureSource::kConstant;
+  rigid.cylinder_pressure.constant_Pa = 1e5;
+  const int n = 3;
+  const double a3 = 1e-6;
+  rigid.bore.orders = {n};
+  rigid.bore.cos_m = {a3};
+  rigid.bore.sin_m = {0.0};
+  const Problem elastic = Elastic(rigid);
+  const CycleResult r = SimulateCycle(elastic);
+  ExpectPeriodicAndBalanced(r, elastic.cycle.load_tolerance);
+  const auto& pr = elastic.ring;
+  const ring::SectionProperties section = ring::RectangularRingSection(
+      pr.face_width_m, pr.radial_width_m, elastic.engine.bore_m, pr.youngs_modulus_Pa, pr.poisson_ratio,
+      pr.density_kg_m3);
+  const double R = section.radius_m, EI = pr.youngs_modulus_Pa * section.in_plane_inertia_m4;
+  const double compliance = std::pow(R, 4) / (EI * std::pow(n * n - 1.0, 2));
+  const double face_to_axis = 0.5 * elastic.engine.bore_m / R;
+  double worst = 0.0, sum = 0.0;
+  int count = 0;
+  for (std::size_t k = 0; k < r.steps.size(); ++k) {
+    const auto& step = r.steps[k];
+    if (step.asperity_load_N > 1e-3 * step.hydrodynamic_load_N || std::abs(std::sin(step.crank_deg * M_PI / 180.0)) < 0.7)
+      continue;
+    // The film's minimum per column is h_m + Δ_j, Δ_j = R_b − R_0 − w_j − min:
+    // w_j = bore_j − (h_j − h_m) up to a constant.
+    std::vector<double> w(r.circumferential.phi_rad.size()), q(w.size());
+    for (std::size_t j = 0; j < w.size(); ++j) {
+      w[j] = elastic.bore.Deviation_m(r.circumferential.phi_rad[j]) - (r.circumferential.h_min_m[k][j] - step.h_min_m);
+      q[j] = -face_to_axis * r.circumferential.film_load_N_per_m[k][j];  // net load = mean − W_j
+    }
+    const double wn = CosineCoefficient(r.circumferential, w, n), qn = CosineCoefficient(r.circumferential, q, n);
+    const double ratio = wn / (compliance * qn);
+    worst = std::max(worst, std::abs(ratio - 1.0));
+    sum += ratio;
+    ++count;
+  }
+  ASSERT_GT(count, 20);
+  std::printf("order-3 bore 1 um: ring cos 3phi deflection / closed form of the film's cos 3phi load: mean %.4f, "
+              "worst |ratio - 1| %.4f over %d hydrodynamic steps\n",
+              sum / count, worst, count);
+  EXPECT_GT(sum / count, 1.0);
+  EXPECT_LT(sum / count, 1.25);
+  EXPECT_LT(worst, 0.25);
+}
 
 TEST(ElasticCycle, FiredDistortedBoreConvergesThroughFiringTdc) {
   // The seed's firing cylinder pressure with a 2 µm order-2 + 1 µm order-4
