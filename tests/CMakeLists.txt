@@ -20,6 +20,10 @@ foreach(module IN LISTS RINGSIM_TEST_MODULES)
     RINGSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     RINGSIM_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems"
     RINGSIM_CLI_PATH="$<TARGET_FILE:ringsim>")
+  if(RINGSIM_CHOLMOD_INCLUDE_DIR AND RINGSIM_CHOLMOD_LIBRARY)  # white-box tests of the CHOLMOD glue
+    target_include_directories(${target} PRIVATE ${RINGSIM_CHOLMOD_INCLUDE_DIR})
+    target_compile_definitions(${target} PRIVATE RINGSIM_HAVE_CHOLMOD)
+  endif()
   add_dependencies(${target} ringsim)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -1,6 +1,8 @@
 // Sparse SPD solve (see header).
 #include "spd_solve.hpp"
 
+#include "large_pages.hpp"
+
 #include "ringsim/common/input_error.hpp"
 
 #ifdef RINGSIM_HAVE_CHOLMOD
@@ -13,6 +15,7 @@ namespace ringsim::section::detail {
 
 Eigen::VectorXd SolveSpd(const Eigen::SparseMatrix<double>& lower, const Eigen::VectorXd& b) {
 #ifdef RINGSIM_HAVE_CHOLMOD
+  UseLargePagesForCholmod();
   Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> f;
   f.setMode(Eigen::CholmodAuto);
   // AMD only: on the section meshes it gives the fill of METIS/NESDIS at a
