@@ -1,13 +1,18 @@
 // `ringsim calibrate PROBLEM`: the [calibration] fit of a problem file.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "guarded.hpp"
+#include "interrupt.hpp"
+#include "ringsim/common/interrupted.hpp"
 #include "ringsim/io/calibration_section.hpp"
 #include "ringsim/io/calibration_writer.hpp"
 #include "ringsim/io/design_enum_names.hpp"
+#include "ringsim/io/evaluation_journal.hpp"
 
 namespace ringsim::cli {
 namespace {
@@ -60,16 +65,50 @@ void PrintResult(const io::CalibrationSetup& setup, const inverse::CalibrationRe
 }  // namespace
 
 int RunCalibrate(const CalibrateArgs& args) {
+  const InterruptScope interrupts;
   return Guarded([&] {
     const io::ProblemDocument document = io::ProblemDocument::Load(args.problem);
     const io::CalibrationSetup setup = io::ReadCalibrationSection(document);
-    inverse::CalibrationCallbacks callbacks;
-    if (!args.quiet) callbacks.on_iteration = PrintIteration;
-    const inverse::CalibrationResult result =
-        inverse::Calibrate(setup.parameters, setup.traces, setup.options, callbacks);
     const std::string dir =
         args.out_dir.empty() ? "out/" + document.Build().name + "_calibration" : args.out_dir;
+
+    // Every simulation of the fit goes to the journal as it finishes; a
+    // resumed fit is served from it and takes the same path (evaluation_journal.hpp).
+    const std::string journal_path = dir + "/calibrate.journal";
+    if (!args.resume && !args.quiet && std::filesystem::exists(journal_path))
+      std::fprintf(stderr, "note: replacing the journal of an unfinished run (%s); --resume continues one\n",
+                   journal_path.c_str());
+    io::EvaluationJournal journal(journal_path, io::CalibrationJournalIdentity(document, setup), args.resume);
+    if (!args.quiet && args.resume)
+      std::fprintf(stderr, "resuming: %zu simulations journaled in %s\n", journal.recorded(), journal_path.c_str());
+
+    inverse::CalibrationCallbacks callbacks;
+    if (!args.quiet) callbacks.on_iteration = PrintIteration;
+    callbacks.recorded = [&](std::size_t trace, const std::vector<double>& x, inverse::CalibrationSimulation* s) {
+      std::string outcome;
+      if (!journal.Next(io::CalibrationJournalKey(trace, x), &outcome)) return false;
+      if (!io::DecodeCalibrationOutcome(outcome, s))
+        throw InputError(journal_path, 0, "", "line " + std::to_string(journal.served()) +
+                                                  " cannot be read; run without --resume to start afresh");
+      return true;
+    };
+    callbacks.on_simulated = [&](const std::vector<inverse::CalibrationSimulation>& batch) {
+      for (const auto& s : batch)
+        journal.Append(io::CalibrationJournalKey(s.trace, s.x), io::CalibrationJournalOutcome(s));
+    };
+    callbacks.stop_requested = InterruptRequested;
+    inverse::CalibrationResult result;
+    try {
+      result = inverse::Calibrate(setup.parameters, setup.traces, setup.options, callbacks);
+    } catch (const Interrupted& e) {
+      throw Interrupted(e.evaluations(), journal_path);
+    }
+    if (journal.diverged())
+      std::fprintf(stderr, "warning: the fit left the journal's path after %zu of its %zu simulations; the rest "
+                           "were simulated again\n", journal.served(), journal.recorded());
     io::WriteCalibrationOutputs(dir, document, setup, result);
+    // The result is complete: a later --resume must start afresh, not reuse it.
+    journal.Retire();
     if (args.json) {
       std::fputs(io::CalibrationJson(setup, result).c_str(), stdout);
     } else {

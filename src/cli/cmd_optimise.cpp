@@ -1,12 +1,17 @@
 // `ringsim optimise PROBLEM`: the [optimisation] study of a problem file.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "guarded.hpp"
+#include "interrupt.hpp"
+#include "ringsim/common/interrupted.hpp"
 #include "ringsim/inverse/design_run.hpp"
+#include "ringsim/io/evaluation_journal.hpp"
 #include "ringsim/io/optimisation_section.hpp"
 #include "ringsim/io/optimisation_writer.hpp"
 #include "ringsim/io/problem_document.hpp"
@@ -51,10 +56,37 @@ void PrintComparison(const inverse::DesignProblem& problem, const inverse::Desig
 }  // namespace
 
 int RunOptimise(const OptimiseArgs& args) {
+  const InterruptScope interrupts;
   return Guarded([&] {
     const io::ProblemDocument document = io::ProblemDocument::Load(args.problem);
     const inverse::DesignProblem problem(document, io::ReadOptimisationSection(document));
-    inverse::DesignProgress progress;
+    const std::string dir =
+        args.out_dir.empty() ? "out/" + problem.document().Build().name + "_optimisation" : args.out_dir;
+
+    // Every evaluation of the minimisation goes to the journal as it
+    // finishes; a resumed run is served from it and takes the same path.
+    const std::string journal_path = dir + "/optimise.journal";
+    if (!args.resume && !args.quiet && std::filesystem::exists(journal_path))
+      std::fprintf(stderr, "note: replacing the journal of an unfinished run (%s); --resume continues one\n",
+                   journal_path.c_str());
+    io::EvaluationJournal journal(journal_path, io::OptimisationJournalIdentity(problem), args.resume);
+    if (!args.quiet && args.resume)
+      std::fprintf(stderr, "resuming: %zu evaluations journaled in %s\n", journal.recorded(), journal_path.c_str());
+
+    inverse::DesignRunHooks hooks;
+    hooks.recorded = [&](int index, const std::vector<double>& x, inverse::DesignEvaluation* e, double* seconds) {
+      std::string outcome;
+      if (!journal.Next(io::DesignJournalKey(x), &outcome)) return false;
+      if (!io::DecodeDesignOutcome(outcome, e, seconds))
+        throw InputError(journal_path, 0, "", "the line of evaluation " + std::to_string(index) +
+                                                  " cannot be read; run without --resume to start afresh");
+      return true;
+    };
+    hooks.on_computed = [&](const inverse::DesignHistoryRow& row) {
+      journal.Append(io::DesignJournalKey(row.record.x), io::DesignJournalOutcome(row.evaluation, row.record.seconds));
+    };
+    hooks.stop_requested = InterruptRequested;
+    inverse::DesignProgress& progress = hooks.progress;
     if (!args.quiet) {
       progress = [](const inverse::DesignHistoryRow& row) {
         const auto& r = row.record;
@@ -67,10 +99,18 @@ int RunOptimise(const OptimiseArgs& args) {
                        row.evaluation.objective, r.worst_constraint, r.feasible ? "" : "  infeasible");
       };
     }
-    const inverse::DesignResult result = inverse::RunDesignStudy(problem, progress);
-    const std::string dir =
-        args.out_dir.empty() ? "out/" + problem.document().Build().name + "_optimisation" : args.out_dir;
+    inverse::DesignResult result;
+    try {
+      result = inverse::RunDesignStudy(problem, hooks);
+    } catch (const Interrupted& e) {
+      throw Interrupted(e.evaluations(), journal_path);
+    }
+    if (journal.diverged())
+      std::fprintf(stderr, "warning: the minimisation left the journal's path after %zu of its %zu evaluations; "
+                           "the rest were simulated again\n", journal.served(), journal.recorded());
     io::WriteOptimisationOutputs(dir, problem, result);
+    // The result is complete: a later --resume must start afresh, not reuse it.
+    journal.Retire();
     if (args.json) {
       std::fputs(io::OptimisationJson(problem, result).c_str(), stdout);
     } else {

@@ -11,6 +11,8 @@
 
 #include "commands.hpp"
 #include "guarded.hpp"
+#include "interrupt.hpp"
+#include "ringsim/common/interrupted.hpp"
 #include "ringsim/io/atomic_file.hpp"
 #include "ringsim/io/problem_document.hpp"
 #include "ringsim/io/sweep_csv.hpp"
@@ -19,6 +21,7 @@
 namespace ringsim::cli {
 
 int RunSweep(const SweepArgs& args) {
+  const InterruptScope interrupts;
   return Guarded([&] {
     const io::ProblemDocument document = io::ProblemDocument::Load(args.problem);
     inverse::SweepStudy study = io::ReadSweepSection(document);
@@ -61,9 +64,12 @@ int RunSweep(const SweepArgs& args) {
         std::fprintf(stderr, "point %d done (%zu/%zu, %.1f s)%s%s\n", k, finished, total, s,
                      o.ok ? "" : "  FAILED: ", o.ok ? "" : o.message.c_str());
       }
-    });
+    }, InterruptRequested);
     partial.close();
     if (write_failed) throw std::runtime_error("cannot write " + partial_path);
+    // Stopped by a signal before every point ran: the checkpoint holds the
+    // finished ones, sweep.csv is not written.
+    if (finished < total) throw Interrupted(static_cast<long>(finished), partial_path);
 
     std::string csv = header;
     int failed = 0;

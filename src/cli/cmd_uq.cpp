@@ -13,6 +13,8 @@
 
 #include "commands.hpp"
 #include "guarded.hpp"
+#include "interrupt.hpp"
+#include "ringsim/common/interrupted.hpp"
 #include "ringsim/io/atomic_file.hpp"
 #include "ringsim/io/problem_document.hpp"
 #include "ringsim/io/uq_checkpoint.hpp"
@@ -68,6 +70,7 @@ int RunUq(const UqArgs& args) {
   // Set once the todo list is out: from then on the ranks wait for each
   // other, so a rank that fails must take the others down with it.
   bool shared = false;
+  const InterruptScope interrupts;
   const int code = Guarded([&] {
     const io::ProblemDocument document = io::ProblemDocument::Load(args.problem);
     inverse::UqStudy study = io::ReadUqSection(document);
@@ -125,8 +128,10 @@ int RunUq(const UqArgs& args) {
     runs.paths = design.paths;
     runs.points = design.runs;
     runs.options.threads = study.options.threads;
+    std::vector<char> ran(total, 0);
     const auto outcomes = inverse::RunSweep(document, runs, mine, [&](int k, const inverse::SweepOutcome& o) {
       // Called under RunSweep's lock, so the file and the counters need no other.
+      ran[static_cast<std::size_t>(k)] = 1;
       const std::string line = io::UqCheckpointLine(design, k, o);
       partial << line;
       partial.flush();
@@ -139,9 +144,15 @@ int RunUq(const UqArgs& args) {
                      inverse::BlockName(k / design.base_samples).c_str(), k % design.base_samples, finished, total,
                      s, o.ok ? "" : "  FAILED: ", o.ok ? "" : o.message.c_str());
       }
-    });
+    }, InterruptRequested);
     partial.close();
     if (write_failed) throw std::runtime_error("cannot write " + own);
+    // Stopped by a signal before this rank's runs were all done: its
+    // checkpoint keeps the finished ones; with several ranks the Abort below
+    // ends the others (their checkpoints are flushed run by run too).
+    const std::size_t skipped = static_cast<std::size_t>(
+        std::count_if(mine.begin(), mine.end(), [&](int k) { return !ran[static_cast<std::size_t>(k)]; }));
+    if (skipped > 0) throw Interrupted(static_cast<long>(finished), own);
 
     // The other ranks' runs reach rank 0 as checkpoint lines: the same
     // exact decoding as a resume, so the ranks' count never shows in a result.

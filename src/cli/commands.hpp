@@ -1,7 +1,9 @@
 #pragma once
 // The subcommands of the `ringsim` program; each returns the exit code.
 // Exit codes: 0 ok, 1 usage, 2 input error (file:line: key: reason),
-// 3 solver failure (names crank angle, iteration, residual), 4 output error.
+// 3 solver failure (names crank angle, iteration, residual), 4 output error,
+// 130 / 143 stopped by SIGINT / SIGTERM with the checkpoint kept (calibrate,
+// optimise, sweep, uq; interrupt.hpp): rerun with --resume.
 #include <string>
 #include <vector>
 
@@ -29,6 +31,7 @@ int RunCheck(const std::string& problem, bool quiet);
 struct OptimiseArgs {
   std::string problem;
   std::string out_dir;  ///< "" → out/<problem name>_optimisation
+  bool resume = false;  ///< serve the evaluations of DIR/optimise.journal
   bool json = false;
   bool quiet = false;
 };
@@ -37,6 +40,7 @@ int RunOptimise(const OptimiseArgs& args);
 struct CalibrateArgs {
   std::string problem;
   std::string out_dir;  ///< "" → out/<problem name>_calibration
+  bool resume = false;  ///< serve the simulations of DIR/calibrate.journal
   bool json = false;
   bool quiet = false;
 };

@@ -6,6 +6,9 @@
 int main(int argc, char** argv) {
   CLI::App app{"ringsim — piston compression ring / cylinder liner tribology simulator"};
   app.require_subcommand(1);
+  app.footer("Exit codes: 0 ok, 1 usage, 2 input error, 3 solver failure, 4 output error, 130/143 stopped by "
+             "SIGINT/SIGTERM: calibrate, optimise, sweep and uq finish the evaluations under way, keep their "
+             "checkpoint in the output folder and continue with --resume (docs/reliability.md).");
 
   ringsim::cli::SimulateArgs sim;
   auto* simulate = app.add_subcommand("simulate", "Run the engine cycle to periodicity; write cycle.csv and summary.json");
@@ -32,6 +35,7 @@ int main(int argc, char** argv) {
   auto* optimise = app.add_subcommand("optimise", "Optimise the design of the [optimisation] section; write optimum.toml, history.csv, optimisation.json");
   optimise->add_option("problem", opt.problem, "Problem file (TOML) with an [optimisation] section")->required();
   optimise->add_option("-o,--output", opt.out_dir, "Output folder (default out/<problem name>_optimisation)");
+  optimise->add_flag("--resume", opt.resume, "Continue an interrupted run from <output>/optimise.journal (same result as uninterrupted)");
   optimise->add_flag("--json", opt.json, "Print optimisation.json on stdout");
   optimise->add_flag("-q,--quiet", opt.quiet, "No progress on stderr");
 
@@ -39,6 +43,7 @@ int main(int argc, char** argv) {
   auto* calibrate = app.add_subcommand("calibrate", "Fit the [calibration] parameters to measured friction traces; write calibration.json, fit_<trace>.csv, calibrated.toml");
   calibrate->add_option("problem", cal.problem, "Problem file (TOML) with a [calibration] section")->required();
   calibrate->add_option("-o,--output", cal.out_dir, "Output folder (default out/<problem name>_calibration)");
+  calibrate->add_flag("--resume", cal.resume, "Continue an interrupted run from <output>/calibrate.journal (same result as uninterrupted)");
   calibrate->add_flag("--json", cal.json, "Print calibration.json on stdout");
   calibrate->add_flag("-q,--quiet", cal.quiet, "No iteration log on stderr");
 

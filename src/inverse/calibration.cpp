@@ -11,6 +11,7 @@
 #include "fit_statistics.hpp"
 #include "friction_model.hpp"
 #include "ringsim/common/input_error.hpp"
+#include "ringsim/common/interrupted.hpp"
 #include "ringsim/common/validation.hpp"
 
 namespace ringsim::inverse {
@@ -119,7 +120,7 @@ class LogCallback final : public ceres::IterationCallback {
     it.wall_time_s = s.cumulative_time_in_seconds;
     log_->push_back(it);
     if (callbacks_.on_iteration) callbacks_.on_iteration(it);
-    return ceres::SOLVER_CONTINUE;
+    return model_.interrupted() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
   }
 
  private:
@@ -172,7 +173,7 @@ CalibrationResult Calibrate(const ParameterSet& parameters, const std::vector<Ca
   if (traces.empty()) throw InputError("", 0, "calibration", "no traces to fit");
   if (parameters.size() == 0) throw InputError("", 0, "calibration", "no free parameters");
 
-  FrictionModel model(parameters, traces, options);
+  FrictionModel model(parameters, traces, options, &callbacks);
   const int n = static_cast<int>(parameters.size());
   std::vector<double> x = parameters.ToInternal(parameters.initial_values());
   std::vector<std::vector<double>> nuisance(traces.size());
@@ -230,6 +231,9 @@ CalibrationResult Calibrate(const ParameterSet& parameters, const std::vector<Ca
   solver.callbacks.push_back(&log);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
+  // A stop request: the batches run so far are with the caller (on_simulated);
+  // nothing of this unfinished fit is returned.
+  if (model.interrupted()) throw Interrupted(model.evaluations());
   if (summary.termination_type == ceres::FAILURE && summary.iterations.empty())
     throw SolverError("calibration: the model cannot be evaluated at the starting point: " +
                       (model.last_failure().empty() ? summary.message : model.last_failure()));
@@ -242,6 +246,7 @@ CalibrationResult Calibrate(const ParameterSet& parameters, const std::vector<Ca
   result.summary.cost_final = summary.final_cost;
 
   detail::FitStatistics(parameters, traces, options, &problem, blocks, &model, x, nuisance, &result);
+  if (model.interrupted()) throw Interrupted(model.evaluations());
 
   result.summary.model_evaluations = model.evaluations();
   result.summary.failed_evaluations = model.failures();

@@ -10,6 +10,12 @@
 namespace ringsim::inverse {
 
 DesignResult RunDesignStudy(const DesignProblem& problem, const DesignProgress& progress) {
+  DesignRunHooks hooks;
+  hooks.progress = progress;
+  return RunDesignStudy(problem, hooks);
+}
+
+DesignResult RunDesignStudy(const DesignProblem& problem, const DesignRunHooks& hooks) {
   const ParameterSet& params = problem.parameters();
   const OptimiserOptions& options = problem.study().options.optimiser;
   DesignResult out;
@@ -34,8 +40,8 @@ DesignResult RunDesignStudy(const DesignProblem& problem, const DesignProgress& 
   // Each call returns its evaluation as the payload (no shared state: the
   // finite-difference neighbours may be evaluated on several threads).
   using Shared = std::shared_ptr<const DesignEvaluation>;
-  box.model = [&](const std::vector<double>& x) {
-    auto e = std::make_shared<const DesignEvaluation>(problem.Evaluate(params.FromInternal(x)));
+  // The model's values of an evaluation, computed or replayed alike.
+  auto values_of = [&](std::shared_ptr<const DesignEvaluation> e) {
     ModelValues v;
     v.failed = e->failed;
     v.failure = e->failure;
@@ -44,10 +50,22 @@ DesignResult RunDesignStudy(const DesignProblem& problem, const DesignProgress& 
     v.payload = Shared(std::move(e));
     return v;
   };
+  box.model = [&](const std::vector<double>& x) {
+    return values_of(std::make_shared<const DesignEvaluation>(problem.Evaluate(params.FromInternal(x))));
+  };
+  if (hooks.recorded)
+    box.recorded = [&](int index, const std::vector<double>& x, ModelValues* v, double* seconds) {
+      auto e = std::make_shared<DesignEvaluation>();
+      if (!hooks.recorded(index, x, e.get(), seconds)) return false;
+      *v = values_of(std::move(e));
+      return true;
+    };
+  box.stop_requested = hooks.stop_requested;
   out.summary = Minimise(box, options, [&](const EvaluationRecord& r) {
     out.history.push_back(DesignHistoryRow{r, *std::any_cast<const Shared&>(r.values.payload)});
     out.history.back().record.values.payload.reset();
-    if (progress) progress(out.history.back());
+    if (!r.replayed && hooks.on_computed) hooks.on_computed(out.history.back());
+    if (hooks.progress) hooks.progress(out.history.back());
   });
   out.optimum = problem.Evaluate(params.FromInternal(out.summary.best_x), true);
   return out;

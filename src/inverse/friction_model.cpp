@@ -28,10 +28,11 @@ struct Point {
 
 FrictionModel::FrictionModel(const ParameterSet& parameters,
                              const std::vector<CalibrationTrace>& traces,
-                             const CalibrationOptions& options)
+                             const CalibrationOptions& options, const CalibrationCallbacks* callbacks)
     : parameters_(parameters),
       traces_(traces),
       options_(options),
+      callbacks_(callbacks),
       threads_(ResolveThreads(options.threads)) {
   for (Entry& e : entries_) {
     e.friction.resize(traces.size());
@@ -63,6 +64,7 @@ bool FrictionModel::Ensure(const double* x, bool derivatives) {
       current_ = e;
       return true;
     }
+  if (interrupted_) return false;
   int slot = 1 - current_;
   for (int e = 0; e < 2; ++e)
     if (entries_[e].valid && entries_[e].x == point) slot = e;  // values there, derivatives missing
@@ -113,7 +115,26 @@ bool FrictionModel::Ensure(const double* x, bool derivatives) {
   std::vector<CrankTrace> out(jobs.size());
   std::vector<std::string> errors(jobs.size());
   std::vector<double> seconds(jobs.size(), 0.0);
-  ParallelFor(static_cast<int>(jobs.size()), threads_, [&](int j) {
+  // Outcomes a resumed run's journal knows are served in job order (the
+  // order does not depend on the threads); the rest are simulated.
+  std::vector<int> pending;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    CalibrationSimulation known;
+    if (callbacks_ && callbacks_->recorded &&
+        callbacks_->recorded(jobs[j].trace, coordinates(jobs[j].slot), &known)) {
+      if (known.failed) errors[j] = known.failure;
+      else out[j] = CrankTrace(std::move(known.crank_deg), std::move(known.friction_N));
+      seconds[j] = known.seconds;
+    } else {
+      pending.push_back(static_cast<int>(j));
+    }
+  }
+  if (!pending.empty() && callbacks_ && callbacks_->stop_requested && callbacks_->stop_requested()) {
+    interrupted_ = true;
+    return false;
+  }
+  ParallelFor(static_cast<int>(pending.size()), threads_, [&](int p) {
+    const int j = pending[static_cast<std::size_t>(p)];
     const auto start = std::chrono::steady_clock::now();
     try {
       out[j] = Simulate(jobs[j].trace, coordinates(jobs[j].slot));
@@ -122,6 +143,24 @@ bool FrictionModel::Ensure(const double* x, bool derivatives) {
     }
     seconds[j] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   });
+  if (callbacks_ && callbacks_->on_simulated && !pending.empty()) {
+    std::vector<CalibrationSimulation> batch;
+    batch.reserve(pending.size());
+    for (int j : pending) {
+      CalibrationSimulation s;
+      s.trace = jobs[j].trace;
+      s.x = coordinates(jobs[j].slot);
+      s.failed = !errors[j].empty();
+      s.failure = errors[j];
+      if (!s.failed) {
+        s.crank_deg = out[j].crank_deg();
+        s.friction_N = out[j].values();
+      }
+      s.seconds = seconds[j];
+      batch.push_back(std::move(s));
+    }
+    callbacks_->on_simulated(batch);
+  }
   evaluations_ += static_cast<long>(jobs.size());
   for (double s : seconds) model_time_s_ += s;
   bool failed = false;

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "parallel_for.hpp"
+#include "ringsim/common/interrupted.hpp"
 #include "ringsim/common/validation.hpp"
 
 namespace ringsim::inverse {
@@ -71,6 +72,7 @@ struct Context {
   int run_evaluations = 0;
   OwnStop stop = OwnStop::kNone;
   bool total_cap_reached = false;  // max_total_evaluations: no further run starts
+  bool interrupted = false;        // BoxProblem::stop_requested said stop
   std::exception_ptr error;  // an exception of the model, rethrown after the run
   Cached cache;
   // Best point of the current run (for the polish that follows a global stage).
@@ -127,7 +129,34 @@ struct Context {
     ModelValues values;
     double seconds = 0.0;
     std::exception_ptr error;
+    bool replayed = false;
   };
+
+  // Evaluation `index` from BoxProblem::recorded, when it knows it.
+  // An exception of the hook (a damaged journal) must not vanish into
+  // NLopt's FAILURE: it is kept and rethrown after the run, like the model's.
+  bool Replay(int index, const double* u, Call* call) {
+    if (!problem->recorded) return false;
+    std::vector<double> x = ToX(u);
+    try {
+      if (!problem->recorded(index, x, &call->values, &call->seconds)) return false;
+    } catch (...) {
+      error = std::current_exception();
+      throw nlopt::forced_stop();
+    }
+    call->x = std::move(x);
+    call->replayed = true;
+    return true;
+  }
+
+  // Before model calls that have to run: a stop request ends the run (and
+  // RunOnce turns it into Interrupted).
+  void CheckStop() {
+    if (problem->stop_requested && problem->stop_requested()) {
+      interrupted = true;
+      throw nlopt::forced_stop();
+    }
+  }
   Call Compute(const double* u) const {
     Call c;
     c.x = ToX(u);
@@ -157,6 +186,7 @@ struct Context {
     rec.x = std::move(call.x);
     rec.values = std::move(call.values);
     rec.seconds = call.seconds;
+    rec.replayed = call.replayed;
     ++summary->evaluations;
     ++run_evaluations;
     ModelValues& v = rec.values;
@@ -188,13 +218,24 @@ struct Context {
       run_best_rank = rank;
       run_best_u.assign(u, u + n);
     }
-    if (*observer) (*observer)(rec);
+    if (*observer) {
+      try {  // e.g. a journal that cannot be written: rethrown after the run
+        (*observer)(rec);
+      } catch (...) {
+        error = std::current_exception();
+        throw nlopt::forced_stop();
+      }
+    }
     return std::move(rec.values);
   }
 
   ModelValues Evaluate(const double* u) {
     CheckLimits(1);
-    Call call = Compute(u);
+    Call call;
+    if (!Replay(summary->evaluations + 1, u, &call)) {
+      CheckStop();
+      call = Compute(u);
+    }
     summary->model_time_s += call.seconds;
     return Record(u, std::move(call), false);
   }
@@ -204,9 +245,17 @@ struct Context {
   std::vector<ModelValues> EvaluateNeighbours(const std::vector<std::vector<double>>& us) {
     CheckLimits(us.size());
     std::vector<Call> calls(us.size());
+    // Replayed first, in call order; the others run concurrently.
+    std::vector<int> pending;
+    for (std::size_t i = 0; i < us.size(); ++i)
+      if (!Replay(summary->evaluations + 1 + static_cast<int>(i), us[i].data(), &calls[i]))
+        pending.push_back(static_cast<int>(i));
+    if (!pending.empty()) CheckStop();
     const auto t0 = Clock::now();
-    detail::ParallelFor(static_cast<int>(us.size()), options->fd_threads,
-                        [&](int i) { calls[i] = Compute(us[i].data()); });
+    detail::ParallelFor(static_cast<int>(pending.size()), options->fd_threads, [&](int p) {
+      const int i = pending[static_cast<std::size_t>(p)];
+      calls[i] = Compute(us[i].data());
+    });
     summary->model_time_s += Seconds(t0, Clock::now());  // wall time, not the sum over threads
     std::vector<ModelValues> out;
     out.reserve(us.size());
@@ -384,6 +433,9 @@ OptimiserTermination RunOnce(Context& ctx, const std::string& name, std::vector<
     t = OptimiserTermination::kFailure;
     result_text = std::string("NLopt failure (") + e.what() + ")";
   }
+  // A stop request is not an end of the minimisation: nothing of it is
+  // returned, the caller's journal keeps the evaluations.
+  if (ctx.interrupted) throw Interrupted(ctx.summary->evaluations);
   ctx.run_terminations.push_back(t);
   *line = "start " + std::to_string(ctx.start) + " " + ctx.stage + " " + label + ": " +
           result_text + " after " + std::to_string(ctx.run_evaluations) + " evaluations";

@@ -73,7 +73,7 @@ SweepOutcome EvaluateSweepPoint(const io::ProblemDocument& document, const Param
 }
 
 std::vector<SweepOutcome> RunSweep(const io::ProblemDocument& document, const SweepStudy& study,
-                                   const std::vector<int>& todo, const SweepDone& done) {
+                                   const std::vector<int>& todo, const SweepDone& done, const SweepStop& stop) {
   std::vector<FreeParameter> freed;
   // Unbounded: a sweep only sets values, it searches nothing.
   for (const auto& path : study.paths) {
@@ -85,6 +85,7 @@ std::vector<SweepOutcome> RunSweep(const io::ProblemDocument& document, const Sw
   std::vector<SweepOutcome> out(study.points.size());
   std::mutex mutex;
   detail::ParallelFor(static_cast<int>(todo.size()), study.options.threads, [&](int t) {
+    if (stop && stop()) return;
     const int k = todo[static_cast<std::size_t>(t)];
     SweepOutcome o = EvaluateSweepPoint(document, parameters, study.points[static_cast<std::size_t>(k)]);
     const std::lock_guard<std::mutex> lock(mutex);

@@ -140,13 +140,39 @@ struct CalibrationResult {
   CalibrationSummary summary;
 };
 
+/// One cycle simulation of a fit: what a resumable run's journal keeps
+/// (io/evaluation_journal.hpp), enough to serve it again bit for bit.
+struct CalibrationSimulation {
+  std::size_t trace = 0;        ///< index into the traces
+  std::vector<double> x;        ///< internal coordinates of the free parameters
+  bool failed = false;          ///< the simulation threw
+  std::string failure;          ///< "<trace>: <what>" when failed
+  std::vector<double> crank_deg;   ///< [°] the simulated cycle's steps
+  std::vector<double> friction_N;  ///< [N] friction at those steps
+  double seconds = 0.0;         ///< wall time of the simulation [s]
+};
+
 struct CalibrationCallbacks {
   std::function<void(const CalibrationIteration&)> on_iteration;
+  /// Asked before each simulation, in the fit's own order (batch by batch;
+  /// within a batch trace by trace, centre then stencil points), which does
+  /// not depend on the threads: fills *out and returns true when its outcome
+  /// is known already (a resumed run's journal); it is then not simulated.
+  std::function<bool(std::size_t trace, const std::vector<double>& x, CalibrationSimulation* out)> recorded;
+  /// After each batch: the simulations it ran (not those `recorded` served),
+  /// in the same order; called on the calling thread.
+  std::function<void(const std::vector<CalibrationSimulation>&)> on_simulated;
+  /// Polled before each batch that has simulations to run; true stops the
+  /// fit, and Calibrate throws ringsim::Interrupted.
+  std::function<bool()> stop_requested;
 };
 
 /// Fits `parameters` to every trace jointly. Throws InputError for a bad
 /// setup (no traces, bad options) and SolverError when the model cannot be
-/// evaluated at the starting point.
+/// evaluated at the starting point; ringsim::Interrupted when
+/// callbacks.stop_requested stopped it. With the same inputs and the same
+/// `recorded` outcomes the fit takes the same path and ends bit for bit the
+/// same, on any number of threads.
 CalibrationResult Calibrate(const ParameterSet& parameters, const std::vector<CalibrationTrace>& traces,
                             const CalibrationOptions& options, const CalibrationCallbacks& callbacks = {});
 

@@ -109,7 +109,8 @@ struct EvaluationRecord {
   ModelValues values;
   double worst_constraint = 0.0;  ///< max g_i (−inf without constraints)
   bool feasible = false;          ///< !failed and every g_i ≤ 0
-  double seconds = 0.0;           ///< wall time of this evaluation [s]
+  double seconds = 0.0;           ///< wall time of this evaluation [s] (as recorded, when replayed)
+  bool replayed = false;          ///< served by BoxProblem::recorded; the model was not called
 };
 using EvaluationObserver = std::function<void(const EvaluationRecord&)>;
 
@@ -118,6 +119,17 @@ struct BoxProblem {
   std::vector<double> start;         ///< inside the box
   std::size_t constraints = 0;       ///< number of g_i the model returns
   ModelFunction model;
+  /// Optional (a resumed run's journal): asked before evaluation `index`
+  /// (1-based, call order) at `x`, on the minimising thread and in call
+  /// order; fills *values (as the model returned them) and *seconds and
+  /// returns true when the outcome is known, and the model is not called.
+  /// The minimisation is deterministic (no clock in its path unless
+  /// max_time_s > 0), so replayed outcomes lead it along the same path.
+  std::function<bool(int index, const std::vector<double>& x, ModelValues* values, double* seconds)> recorded;
+  /// Optional: polled before each model call (or batch of finite-difference
+  /// neighbours) that has to run; true stops the minimisation and Minimise
+  /// throws ringsim::Interrupted, every evaluation before it recorded.
+  std::function<bool()> stop_requested;
 };
 
 struct OptimiserSummary {
@@ -136,7 +148,8 @@ struct OptimiserSummary {
 };
 
 /// Minimises; throws InputError-free std::invalid_argument for an invalid
-/// box or options (callers validate first). NLopt exceptions become the
+/// box or options (callers validate first), ringsim::Interrupted when
+/// BoxProblem::stop_requested stopped it. NLopt exceptions become the
 /// termination and message, never escape.
 OptimiserSummary Minimise(const BoxProblem& problem, const OptimiserOptions& options,
                           const EvaluationObserver& observer = {});

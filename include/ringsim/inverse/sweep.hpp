@@ -60,9 +60,15 @@ SweepOutcome EvaluateSweepPoint(const io::ProblemDocument& document, const Param
 /// Called (serialised) when point `index` is done.
 using SweepDone = std::function<void(int index, const SweepOutcome&)>;
 
+/// Polled before each point starts; true: the point is not run.
+using SweepStop = std::function<bool()>;
+
 /// Runs the points whose indices are in `todo` on study.options.threads
-/// threads; results indexed like study.points (entries not in `todo` stay default).
+/// threads; results indexed like study.points (entries not in `todo` stay
+/// default). Once `stop` says true no further point starts (those under way
+/// finish and are reported to `done`); the points skipped get no `done` call.
 std::vector<SweepOutcome> RunSweep(const io::ProblemDocument& document, const SweepStudy& study,
-                                   const std::vector<int>& todo, const SweepDone& done = {});
+                                   const std::vector<int>& todo, const SweepDone& done = {},
+                                   const SweepStop& stop = {});
 
 }  // namespace ringsim::inverse
