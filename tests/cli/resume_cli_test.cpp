@@ -263,5 +263,36 @@ TEST(ResumeCli, SweepStoppedBySigintKeepsItsRowsAndResumes) {
   EXPECT_EQ(Slurp(cut / "sweep.csv"), Slurp(dir / "whole" / "sweep.csv"));
 }
 
+TEST(ResumeCli, UqStoppedBySigtermKeepsItsRunsAndResumes) {
+  const fs::path dir = FreshTempDir("resume_uq");
+  fs::create_directories(dir);
+  std::string text = Slurp(std::string(RINGSIM_TEST_DATA_DIR) + "/inverse/twin_fast.toml");
+  text += "\n[uq]\nsampler = \"sobol\"\nsamples = 16\nsobol_indices = true\nseed = 5\nbootstrap = 20\n"
+          "[[uq.input]]\npath = \"ring.tangential_tension_N\"\ndistribution = \"uniform\"\nlower = 8\nupper = 14\n"
+          "[[uq.input]]\npath = \"ring.profile.crown_height_um\"\ndistribution = \"triangular\"\n"
+          "lower = 6\nmode = 10\nupper = 14\n";
+  const fs::path problem = dir / "uq.toml";
+  std::ofstream(problem) << text;
+
+  const auto full = RunCli("uq " + problem.string() + " -q --threads 2 -o " + (dir / "whole").string());
+  ASSERT_EQ(full.code, 0) << full.out;
+
+  const fs::path cut = dir / "cut";
+  const Killed k = RunAndSignal({"uq", problem.string(), "-q", "--threads", "1", "-o", cut.string()},
+                                dir / "killed.log", cut / "uq.partial.jsonl", 1 + 6, SIGTERM);
+  const std::string log = Slurp(dir / "killed.log");
+  ASSERT_TRUE(k.ok) << log;
+  EXPECT_EQ(k.code, 143) << log;
+  EXPECT_NE(log.find("uq.partial.jsonl; rerun with --resume to continue"), std::string::npos) << log;
+  for (const char* f : {"uq.json", "samples.csv", "bands.csv", "convergence.csv"})
+    EXPECT_FALSE(fs::exists(cut / f)) << f;
+
+  const auto resumed = RunCli("uq " + problem.string() + " --resume --threads 2 -o " + cut.string(), true);
+  ASSERT_EQ(resumed.code, 0) << resumed.out;
+  EXPECT_NE(resumed.out.find("resuming: "), std::string::npos) << resumed.out;
+  for (const char* f : {"uq.json", "samples.csv", "bands.csv", "convergence.csv"})
+    EXPECT_EQ(Slurp(cut / f), Slurp(dir / "whole" / f)) << f;
+}
+
 }  // namespace
 }  // namespace ringsim::testing
