@@ -120,13 +120,21 @@ class LogCallback final : public ceres::IterationCallback {
     it.wall_time_s = s.cumulative_time_in_seconds;
     log_->push_back(it);
     if (callbacks_.on_iteration) callbacks_.on_iteration(it);
-    return model_.interrupted() ? ceres::SOLVER_ABORT : ceres::SOLVER_CONTINUE;
+    // A stop request ends the fit between iterations: failing an evaluation
+    // instead would make Ceres shrink its step and log an error.
+    if (callbacks_.stop_requested && callbacks_.stop_requested()) {
+      stopped_ = true;
+      return ceres::SOLVER_ABORT;
+    }
+    return ceres::SOLVER_CONTINUE;
   }
+  bool stopped() const { return stopped_; }
 
  private:
   const FrictionModel& model_;
   std::vector<CalibrationIteration>* log_;
   const CalibrationCallbacks& callbacks_;
+  bool stopped_ = false;
 };
 
 std::unique_ptr<ceres::LossFunction> MakeLoss(const CalibrationOptions& o) {
@@ -232,8 +240,9 @@ CalibrationResult Calibrate(const ParameterSet& parameters, const std::vector<Ca
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
   // A stop request: the batches run so far are with the caller (on_simulated);
-  // nothing of this unfinished fit is returned.
-  if (model.interrupted()) throw Interrupted(model.evaluations());
+  // nothing of this unfinished fit is returned. (A fit that ended anyway
+  // goes on: its statistics need at most one more batch.)
+  if (log.stopped()) throw Interrupted(model.evaluations());
   if (summary.termination_type == ceres::FAILURE && summary.iterations.empty())
     throw SolverError("calibration: the model cannot be evaluated at the starting point: " +
                       (model.last_failure().empty() ? summary.message : model.last_failure()));
@@ -246,7 +255,6 @@ CalibrationResult Calibrate(const ParameterSet& parameters, const std::vector<Ca
   result.summary.cost_final = summary.final_cost;
 
   detail::FitStatistics(parameters, traces, options, &problem, blocks, &model, x, nuisance, &result);
-  if (model.interrupted()) throw Interrupted(model.evaluations());
 
   result.summary.model_evaluations = model.evaluations();
   result.summary.failed_evaluations = model.failures();

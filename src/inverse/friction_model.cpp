@@ -64,7 +64,6 @@ bool FrictionModel::Ensure(const double* x, bool derivatives) {
       current_ = e;
       return true;
     }
-  if (interrupted_) return false;
   int slot = 1 - current_;
   for (int e = 0; e < 2; ++e)
     if (entries_[e].valid && entries_[e].x == point) slot = e;  // values there, derivatives missing
@@ -128,10 +127,6 @@ bool FrictionModel::Ensure(const double* x, bool derivatives) {
     } else {
       pending.push_back(static_cast<int>(j));
     }
-  }
-  if (!pending.empty() && callbacks_ && callbacks_->stop_requested && callbacks_->stop_requested()) {
-    interrupted_ = true;
-    return false;
   }
   ParallelFor(static_cast<int>(pending.size()), threads_, [&](int p) {
     const int j = pending[static_cast<std::size_t>(p)];

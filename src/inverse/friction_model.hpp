@@ -14,14 +14,14 @@ namespace ringsim::inverse::detail {
 
 class FrictionModel {
  public:
-  /// `callbacks` (may be null) serve journaled simulations, see each batch
-  /// and may stop the fit (calibration.hpp); they must outlive the model.
+  /// `callbacks` (may be null) serve journaled simulations and see each
+  /// batch (calibration.hpp); they must outlive the model.
   FrictionModel(const ParameterSet& parameters, const std::vector<CalibrationTrace>& traces,
                 const CalibrationOptions& options, const CalibrationCallbacks* callbacks = nullptr);
 
   /// Makes friction(t) (and derivative(t, k) when `derivatives`) hold the
   /// values at internal coordinates x[0..n). False when a simulation failed
-  /// (last_failure() says why) or the fit was asked to stop (interrupted()).
+  /// (last_failure() says why).
   bool Ensure(const double* x, bool derivatives);
 
   const CrankTrace& friction(std::size_t trace) const { return entries_[current_].friction[trace]; }
@@ -41,9 +41,6 @@ class FrictionModel {
   double model_time_s() const { return model_time_s_; }
   const std::string& last_failure() const { return last_failure_; }
   int threads() const { return threads_; }
-  /// A batch was refused because callbacks->stop_requested() said so; every
-  /// later Ensure of a new point fails at once.
-  bool interrupted() const { return interrupted_; }
 
  private:
   const ParameterSet& parameters_;
@@ -51,7 +48,6 @@ class FrictionModel {
   CalibrationOptions options_;
   const CalibrationCallbacks* callbacks_ = nullptr;
   int threads_ = 1;
-  bool interrupted_ = false;
 
   // The two latest points: LM evaluates a trial point, and when it is
   // rejected (or ends the fit) asks again for the point before it.

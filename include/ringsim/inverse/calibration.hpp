@@ -162,8 +162,9 @@ struct CalibrationCallbacks {
   /// After each batch: the simulations it ran (not those `recorded` served),
   /// in the same order; called on the calling thread.
   std::function<void(const std::vector<CalibrationSimulation>&)> on_simulated;
-  /// Polled before each batch that has simulations to run; true stops the
-  /// fit, and Calibrate throws ringsim::Interrupted.
+  /// Polled after each iteration of the minimiser (at most a trial point
+  /// and one derivative batch); true stops the fit, and Calibrate throws
+  /// ringsim::Interrupted.
   std::function<bool()> stop_requested;
 };
 
