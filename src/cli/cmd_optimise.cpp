@@ -91,12 +91,13 @@ int RunOptimise(const OptimiseArgs& args) {
       progress = [](const inverse::DesignHistoryRow& row) {
         const auto& r = row.record;
         if (row.evaluation.failed)
-          std::fprintf(stderr, "eval %4d  start %d %-6s  FAILED: %s\n", r.index, r.start, r.stage.c_str(),
-                       row.evaluation.failure.c_str());
+          std::fprintf(stderr, "eval %4d  start %d %-6s  FAILED: %s%s\n", r.index, r.start, r.stage.c_str(),
+                       row.evaluation.failure.c_str(), r.replayed ? "  (journal)" : "");
         else
-          std::fprintf(stderr, "eval %4d  start %d %-6s%s objective %12.6g  worst constraint %+10.3e%s\n",
+          std::fprintf(stderr, "eval %4d  start %d %-6s%s objective %12.6g  worst constraint %+10.3e%s%s\n",
                        r.index, r.start, r.stage.c_str(), r.gradient ? " fd" : "   ",
-                       row.evaluation.objective, r.worst_constraint, r.feasible ? "" : "  infeasible");
+                       row.evaluation.objective, r.worst_constraint, r.feasible ? "" : "  infeasible",
+                       r.replayed ? "  (journal)" : "");
       };
     }
     inverse::DesignResult result;
