@@ -18,8 +18,11 @@
 #include "calibration_test_util.hpp"
 #include "ringsim/common/interrupted.hpp"
 #include "ringsim/inverse/calibration.hpp"
+#include "ringsim/inverse/design_run.hpp"
 #include "ringsim/inverse/optimiser.hpp"
 #include "ringsim/io/evaluation_journal.hpp"
+#include "ringsim/io/optimisation_section.hpp"
+#include "ringsim/io/optimisation_writer.hpp"
 
 namespace ringsim::inverse {
 namespace {
@@ -265,6 +268,80 @@ TEST(ResumeCalibrate, ATruncatedOrInterruptedJournalReproducesTheUninterruptedFi
   const JournaledFit finished = Fit(path, true);
   EXPECT_EQ(finished.simulated, n - stopped.simulated);
   ExpectSameFit(whole.result, finished.result);
+  fs::remove_all(dir);
+}
+
+// ---- a design study, through a journal file ----
+
+struct JournaledStudy {
+  DesignResult result;
+  int simulated = 0;
+  int replayed = 0;
+};
+
+// What `ringsim optimise [--resume]` does with its journal.
+JournaledStudy Study(const DesignProblem& problem, const std::string& journal_path, bool resume) {
+  io::EvaluationJournal journal(journal_path, io::OptimisationJournalIdentity(problem), resume);
+  JournaledStudy out;
+  DesignRunHooks hooks;
+  hooks.recorded = [&](int, const std::vector<double>& x, DesignEvaluation* e, double* seconds) {
+    std::string outcome;
+    if (!journal.Next(io::DesignJournalKey(x), &outcome)) return false;
+    EXPECT_TRUE(io::DecodeDesignOutcome(outcome, e, seconds));
+    return true;
+  };
+  hooks.on_computed = [&](const DesignHistoryRow& row) {
+    journal.Append(io::DesignJournalKey(row.record.x), io::DesignJournalOutcome(row.evaluation, row.record.seconds));
+    ++out.simulated;
+  };
+  hooks.progress = [&](const DesignHistoryRow& row) { out.replayed += row.record.replayed ? 1 : 0; };
+  out.result = RunDesignStudy(problem, hooks);
+  return out;
+}
+
+TEST(ResumeDesignStudy, ATruncatedJournalReproducesTheUninterruptedStudy) {
+  // two_variable with at most 12 evaluations: ~0.5 s.
+  std::string text = io::ProblemDocument::Load(std::string(RINGSIM_TEST_DATA_DIR) + "/optimisation/two_variable.toml").text();
+  const std::string from = "max_evaluations = 80";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "max_evaluations = 12");
+  const io::ProblemDocument doc =
+      io::ProblemDocument::FromText(text, "two_variable.toml", std::string(RINGSIM_TEST_DATA_DIR) + "/optimisation");
+  const DesignProblem problem(doc, io::ReadOptimisationSection(doc));
+  const fs::path dir = fs::temp_directory_path() / ("ringsim_resume_study" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string path = (dir / "optimise.journal").string();
+
+  const JournaledStudy whole = Study(problem, path, false);
+  const auto lines = Lines(path);
+  const int n = static_cast<int>(lines.size()) - 4;
+  ASSERT_EQ(n, whole.simulated);
+  ASSERT_EQ(n, whole.result.summary.evaluations);
+  ASSERT_GE(n, 6);
+  const int k = n / 2;
+  {
+    std::ofstream cut(path, std::ios::binary | std::ios::trunc);
+    for (int i = 0; i < 4 + k; ++i) cut << lines[static_cast<std::size_t>(i)] << '\n';
+  }
+  const JournaledStudy resumed = Study(problem, path, true);
+  EXPECT_EQ(resumed.replayed, k);
+  EXPECT_EQ(resumed.simulated, n - k);
+  ExpectSameSummary(whole.result.summary, resumed.result.summary);
+  // Every output but the timings: history (with the journaled seconds), JSON, optimum.
+  auto history = [](const std::string& csv) {
+    std::stringstream in(csv);
+    std::string out;
+    for (std::string l; std::getline(in, l);) out += l.substr(0, l.rfind(',')) + "\n";
+    return out;
+  };
+  EXPECT_EQ(history(io::HistoryCsv(problem, resumed.result)), history(io::HistoryCsv(problem, whole.result)));
+  for (int i = 0; i < k; ++i)  // the replayed rows keep the seconds of the run that did them
+    EXPECT_EQ(resumed.result.history[static_cast<std::size_t>(i)].record.seconds,
+              whole.result.history[static_cast<std::size_t>(i)].record.seconds);
+  EXPECT_EQ(resumed.result.optimum.design, whole.result.optimum.design);
+  EXPECT_EQ(resumed.result.optimum.objective, whole.result.optimum.objective);
+  EXPECT_EQ(resumed.result.optimum.g, whole.result.optimum.g);
   fs::remove_all(dir);
 }
 
