@@ -62,6 +62,15 @@ void PrintResult(const io::CalibrationSetup& setup, const inverse::CalibrationRe
   for (const auto& w : r.warnings) std::printf("warning: %s\n", w.c_str());
 }
 
+// A run that ends in an input or solver error has nothing worth resuming:
+// its journal goes, and so does the output folder when the run made it
+// (an input error writes nothing).
+void Discard(io::EvaluationJournal* journal, const std::string& dir, bool had_dir) {
+  journal->Retire();
+  std::error_code ec;
+  if (!had_dir && std::filesystem::is_empty(dir, ec)) std::filesystem::remove(dir, ec);
+}
+
 }  // namespace
 
 int RunCalibrate(const CalibrateArgs& args) {
@@ -78,6 +87,7 @@ int RunCalibrate(const CalibrateArgs& args) {
     if (!args.resume && !args.quiet && std::filesystem::exists(journal_path))
       std::fprintf(stderr, "note: replacing the journal of an unfinished run (%s); --resume continues one\n",
                    journal_path.c_str());
+    const bool had_dir = std::filesystem::exists(dir);
     io::EvaluationJournal journal(journal_path, io::CalibrationJournalIdentity(document, setup), args.resume);
     if (!args.quiet && args.resume)
       std::fprintf(stderr, "resuming: %zu simulations journaled in %s\n", journal.recorded(), journal_path.c_str());
@@ -102,6 +112,12 @@ int RunCalibrate(const CalibrateArgs& args) {
       result = inverse::Calibrate(setup.parameters, setup.traces, setup.options, callbacks);
     } catch (const Interrupted& e) {
       throw Interrupted(e.evaluations(), journal_path);
+    } catch (const InputError&) {
+      Discard(&journal, dir, had_dir);
+      throw;
+    } catch (const SolverError&) {
+      Discard(&journal, dir, had_dir);
+      throw;
     }
     if (journal.diverged())
       std::fprintf(stderr, "warning: the fit left the journal's path after %zu of its %zu simulations; the rest "

@@ -53,6 +53,15 @@ void PrintComparison(const inverse::DesignProblem& problem, const inverse::Desig
               s.wall_time_s > 0 ? 100.0 * s.model_time_s / s.wall_time_s : 0.0);
 }
 
+// A run that ends in an input or solver error has nothing worth resuming:
+// its journal goes, and so does the output folder when the run made it
+// (an input error writes nothing).
+void Discard(io::EvaluationJournal* journal, const std::string& dir, bool had_dir) {
+  journal->Retire();
+  std::error_code ec;
+  if (!had_dir && std::filesystem::is_empty(dir, ec)) std::filesystem::remove(dir, ec);
+}
+
 }  // namespace
 
 int RunOptimise(const OptimiseArgs& args) {
@@ -69,6 +78,7 @@ int RunOptimise(const OptimiseArgs& args) {
     if (!args.resume && !args.quiet && std::filesystem::exists(journal_path))
       std::fprintf(stderr, "note: replacing the journal of an unfinished run (%s); --resume continues one\n",
                    journal_path.c_str());
+    const bool had_dir = std::filesystem::exists(dir);
     io::EvaluationJournal journal(journal_path, io::OptimisationJournalIdentity(problem), args.resume);
     if (!args.quiet && args.resume)
       std::fprintf(stderr, "resuming: %zu evaluations journaled in %s\n", journal.recorded(), journal_path.c_str());
@@ -105,6 +115,12 @@ int RunOptimise(const OptimiseArgs& args) {
       result = inverse::RunDesignStudy(problem, hooks);
     } catch (const Interrupted& e) {
       throw Interrupted(e.evaluations(), journal_path);
+    } catch (const InputError&) {
+      Discard(&journal, dir, had_dir);
+      throw;
+    } catch (const SolverError&) {
+      Discard(&journal, dir, had_dir);
+      throw;
     }
     if (journal.diverged())
       std::fprintf(stderr, "warning: the minimisation left the journal's path after %zu of its %zu evaluations; "
