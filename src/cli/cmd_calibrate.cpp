@@ -88,6 +88,7 @@ int RunCalibrate(const CalibrateArgs& args) {
       std::fprintf(stderr, "note: replacing the journal of an unfinished run (%s); --resume continues one\n",
                    journal_path.c_str());
     const bool had_dir = std::filesystem::exists(dir);
+    bool unreadable = false;  // a journal line that cannot be decoded: the journal is kept
     io::EvaluationJournal journal(journal_path, io::CalibrationJournalIdentity(document, setup), args.resume);
     if (!args.quiet && args.resume)
       std::fprintf(stderr, "resuming: %zu simulations journaled in %s\n", journal.recorded(), journal_path.c_str());
@@ -97,9 +98,11 @@ int RunCalibrate(const CalibrateArgs& args) {
     callbacks.recorded = [&](std::size_t trace, const std::vector<double>& x, inverse::CalibrationSimulation* s) {
       std::string outcome;
       if (!journal.Next(io::CalibrationJournalKey(trace, x), &outcome)) return false;
-      if (!io::DecodeCalibrationOutcome(outcome, s))
+      if (!io::DecodeCalibrationOutcome(outcome, s)) {
+        unreadable = true;
         throw InputError(journal_path, 0, "", "line " + std::to_string(journal.served()) +
                                                   " cannot be read; run without --resume to start afresh");
+      }
       return true;
     };
     callbacks.on_simulated = [&](const std::vector<inverse::CalibrationSimulation>& batch) {
@@ -113,7 +116,7 @@ int RunCalibrate(const CalibrateArgs& args) {
     } catch (const Interrupted& e) {
       throw Interrupted(e.evaluations(), journal_path);
     } catch (const InputError&) {
-      Discard(&journal, dir, had_dir);
+      if (!unreadable) Discard(&journal, dir, had_dir);
       throw;
     } catch (const SolverError&) {
       Discard(&journal, dir, had_dir);

@@ -79,6 +79,7 @@ int RunOptimise(const OptimiseArgs& args) {
       std::fprintf(stderr, "note: replacing the journal of an unfinished run (%s); --resume continues one\n",
                    journal_path.c_str());
     const bool had_dir = std::filesystem::exists(dir);
+    bool unreadable = false;  // a journal line that cannot be decoded: the journal is kept
     io::EvaluationJournal journal(journal_path, io::OptimisationJournalIdentity(problem), args.resume);
     if (!args.quiet && args.resume)
       std::fprintf(stderr, "resuming: %zu evaluations journaled in %s\n", journal.recorded(), journal_path.c_str());
@@ -87,9 +88,11 @@ int RunOptimise(const OptimiseArgs& args) {
     hooks.recorded = [&](int index, const std::vector<double>& x, inverse::DesignEvaluation* e, double* seconds) {
       std::string outcome;
       if (!journal.Next(io::DesignJournalKey(x), &outcome)) return false;
-      if (!io::DecodeDesignOutcome(outcome, e, seconds))
+      if (!io::DecodeDesignOutcome(outcome, e, seconds)) {
+        unreadable = true;
         throw InputError(journal_path, 0, "", "the line of evaluation " + std::to_string(index) +
                                                   " cannot be read; run without --resume to start afresh");
+      }
       return true;
     };
     hooks.on_computed = [&](const inverse::DesignHistoryRow& row) {
@@ -116,7 +119,7 @@ int RunOptimise(const OptimiseArgs& args) {
     } catch (const Interrupted& e) {
       throw Interrupted(e.evaluations(), journal_path);
     } catch (const InputError&) {
-      Discard(&journal, dir, had_dir);
+      if (!unreadable) Discard(&journal, dir, had_dir);
       throw;
     } catch (const SolverError&) {
       Discard(&journal, dir, had_dir);
