@@ -11,6 +11,7 @@
 #include "fit_statistics.hpp"
 #include "friction_model.hpp"
 #include "ringsim/common/input_error.hpp"
+#include "ringsim/common/interrupted.hpp"
 #include "ringsim/common/validation.hpp"
 
 namespace ringsim::inverse {
@@ -119,13 +120,21 @@ class LogCallback final : public ceres::IterationCallback {
     it.wall_time_s = s.cumulative_time_in_seconds;
     log_->push_back(it);
     if (callbacks_.on_iteration) callbacks_.on_iteration(it);
+    // A stop request ends the fit between iterations: failing an evaluation
+    // instead would make Ceres shrink its step and log an error.
+    if (callbacks_.stop_requested && callbacks_.stop_requested()) {
+      stopped_ = true;
+      return ceres::SOLVER_ABORT;
+    }
     return ceres::SOLVER_CONTINUE;
   }
+  bool stopped() const { return stopped_; }
 
  private:
   const FrictionModel& model_;
   std::vector<CalibrationIteration>* log_;
   const CalibrationCallbacks& callbacks_;
+  bool stopped_ = false;
 };
 
 std::unique_ptr<ceres::LossFunction> MakeLoss(const CalibrationOptions& o) {
@@ -172,7 +181,7 @@ CalibrationResult Calibrate(const ParameterSet& parameters, const std::vector<Ca
   if (traces.empty()) throw InputError("", 0, "calibration", "no traces to fit");
   if (parameters.size() == 0) throw InputError("", 0, "calibration", "no free parameters");
 
-  FrictionModel model(parameters, traces, options);
+  FrictionModel model(parameters, traces, options, &callbacks);
   const int n = static_cast<int>(parameters.size());
   std::vector<double> x = parameters.ToInternal(parameters.initial_values());
   std::vector<std::vector<double>> nuisance(traces.size());
@@ -230,6 +239,10 @@ CalibrationResult Calibrate(const ParameterSet& parameters, const std::vector<Ca
   solver.callbacks.push_back(&log);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, &problem, &summary);
+  // A stop request: the batches run so far are with the caller (on_simulated);
+  // nothing of this unfinished fit is returned. (A fit that ended anyway
+  // goes on: its statistics need at most one more batch.)
+  if (log.stopped()) throw Interrupted(model.evaluations());
   if (summary.termination_type == ceres::FAILURE && summary.iterations.empty())
     throw SolverError("calibration: the model cannot be evaluated at the starting point: " +
                       (model.last_failure().empty() ? summary.message : model.last_failure()));

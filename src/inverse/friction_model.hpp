@@ -14,8 +14,10 @@ namespace ringsim::inverse::detail {
 
 class FrictionModel {
  public:
+  /// `callbacks` (may be null) serve journaled simulations and see each
+  /// batch (calibration.hpp); they must outlive the model.
   FrictionModel(const ParameterSet& parameters, const std::vector<CalibrationTrace>& traces,
-                const CalibrationOptions& options);
+                const CalibrationOptions& options, const CalibrationCallbacks* callbacks = nullptr);
 
   /// Makes friction(t) (and derivative(t, k) when `derivatives`) hold the
   /// values at internal coordinates x[0..n). False when a simulation failed
@@ -44,6 +46,7 @@ class FrictionModel {
   const ParameterSet& parameters_;
   const std::vector<CalibrationTrace>& traces_;
   CalibrationOptions options_;
+  const CalibrationCallbacks* callbacks_ = nullptr;
   int threads_ = 1;
 
   // The two latest points: LM evaluates a trial point, and when it is
