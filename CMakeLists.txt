@@ -73,6 +73,8 @@ endif()
 file(GLOB RINGSIM_CLI_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(ringsim ${RINGSIM_CLI_SOURCES})
 target_link_libraries(ringsim PRIVATE ringsim_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+# `ringsim study` draws its figures with tools/plot_study.py from this tree.
+target_compile_definitions(ringsim PRIVATE RINGSIM_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 # MPI (optional): `mpirun -n N ringsim uq …` splits the runs across ranks
 # (src/cli/uq_ranks.cpp); without it the program is the same, one process.
 find_package(MPI COMPONENTS CXX QUIET)

@@ -1,5 +1,5 @@
 // `ringsim check PROBLEM`: validate a problem file, and its study sections
-// ([calibration], [optimisation], [sweep], [uq]) and [section] when it has them, without running anything.
+// ([calibration], [optimisation], [sweep], [uq], [study]) and [section] when it has them, without running anything.
 #include <cstdio>
 #include <string>
 
@@ -10,6 +10,7 @@
 #include "ringsim/io/problem_document.hpp"
 #include "ringsim/io/problem_loader.hpp"
 #include "ringsim/io/section_setup.hpp"
+#include "ringsim/io/ring_model_study_section.hpp"
 #include "ringsim/io/sweep_section.hpp"
 #include "ringsim/io/uq_section.hpp"
 
@@ -42,6 +43,11 @@ int RunCheck(const std::string& path, bool quiet) {
       const std::size_t k = study.dimension();
       const std::size_t runs = static_cast<std::size_t>(study.options.samples) * (study.options.sobol_indices ? k + 2 : 1);
       studies += ", [uq]: " + std::to_string(k) + " inputs, " + std::to_string(runs) + " runs";
+    }
+    if (document.Has("study")) {
+      const inverse::RingModelStudy study = io::ReadRingModelStudySection(document);
+      studies += ", [study]: " + std::to_string(study.models.size()) + " models × " +
+                 std::to_string(study.speeds_rpm.size()) + " speeds";
     }
     if (document.Has("section")) {
       const io::SectionSetup setup = io::ReadSectionSetup(document, problem);

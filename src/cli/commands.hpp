@@ -97,4 +97,15 @@ struct ModesArgs {
 };
 int RunModes(const ModesArgs& args);
 
+/// `ringsim study`: the [study] rigid-vs-elastic study of the problem (seed Tables 4–6).
+struct StudyArgs {
+  std::string problem;
+  std::string out_dir;    ///< "" → out/<problem name>_study
+  int threads = -1;       ///< < 0: [study] threads
+  bool no_plots = false;  ///< skip tools/plot_study.py
+  bool json = false;
+  bool quiet = false;
+};
+int RunStudy(const StudyArgs& args);
+
 }  // namespace ringsim::cli

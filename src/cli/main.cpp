@@ -87,7 +87,17 @@ int main(int argc, char** argv) {
   uq->add_flag("--json", uqa.json, "Print uq.json on stdout");
   uq->add_flag("-q,--quiet", uqa.quiet, "No progress on stderr");
 
+  ringsim::cli::StudyArgs stu;
+  auto* study = app.add_subcommand("study", "The [study] rigid-vs-elastic ring study over engine speeds (seed Tables 4-6); write study.json, tables, TDC friction traces, figures");
+  study->add_option("problem", stu.problem, "Problem file (TOML) with a [study] section")->required();
+  study->add_option("-o,--output", stu.out_dir, "Output folder (default out/<problem name>_study)");
+  study->add_option("--threads", stu.threads, "Threads (default: [study] threads; 0 = all cores)")->check(CLI::NonNegativeNumber);
+  study->add_flag("--no-plots", stu.no_plots, "Do not run tools/plot_study.py");
+  study->add_flag("--json", stu.json, "Print study.json on stdout");
+  study->add_flag("-q,--quiet", stu.quiet, "No progress on stderr");
+
   CLI11_PARSE(app, argc, argv);
+  if (study->parsed()) return ringsim::cli::RunStudy(stu);
   if (uq->parsed()) return ringsim::cli::RunUq(uqa);
   if (modes->parsed()) return ringsim::cli::RunModes(mod);
   if (sweep->parsed()) return ringsim::cli::RunSweep(swp);

@@ -90,24 +90,6 @@ class StepHistory {
   int count_ = 0;
 };
 
-void SummariseStrokes(CycleResult& r) {
-  for (int k = 0; k < 4; ++k) {
-    StrokeSummary& s = r.strokes[k];
-    s = StrokeSummary{};
-    s.name = kStrokeNames[k];
-    s.h_min_m = INFINITY;
-    s.h_max_m = -INFINITY;
-  }
-  for (const auto& row : r.steps) {
-    const int k = std::min(3, static_cast<int>(row.crank_deg / 180.0));
-    StrokeSummary& s = r.strokes[k];
-    s.h_min_m = std::min(s.h_min_m, row.h_min_m);
-    s.h_max_m = std::max(s.h_max_m, row.h_min_m);
-    s.power_max_W = std::max(s.power_max_W, row.power_W);
-    s.oil_flow_max_kg_s = std::max(s.oil_flow_max_kg_s, std::abs(row.oil_flow_kg_s));
-  }
-}
-
 }  // namespace
 
 CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
@@ -370,7 +352,7 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
   sum.mean_reynolds_solves = step_count > 0 ? static_cast<double>(solves) / step_count : 0.0;
   sum.mean_coupling_iterations = step_count > 0 ? static_cast<double>(couplings) / step_count : 0.0;
   sum.max_coupling_iterations = most_couplings;
-  SummariseStrokes(result);
+  result.strokes = SummariseStrokes(result.steps);
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

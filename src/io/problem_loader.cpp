@@ -464,11 +464,12 @@ cycle::Problem ParseProblem(std::string_view toml_text, const std::string& file_
     top.Fail("format", top.Written("format") + " is not supported; this version reads format = " +
                            std::to_string(kProblemFormat));
   // [calibration] and [optimisation] describe studies of the problem, and
-  // [sweep] a parameter sweep, [section] the ring cross-section FE; their own loaders read them
+  // [sweep] a parameter sweep, [section] the ring cross-section FE, [study] the rigid-vs-elastic
+  // study; their own loaders read them
   // (io/calibration_section.cpp, io/section_loader.cpp, …).
   top.CheckKeys({"format", "name"}, {"engine", "cylinder_pressure", "below_ring", "ring", "liner",
                                      "contact", "oil", "bore", "solver", "calibration", "optimisation", "section", "sweep",
-                                     "uq"});
+                                     "uq", "study"});
 
   cycle::Problem p;
   p.source_file = file_label;

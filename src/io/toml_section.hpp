@@ -84,6 +84,8 @@ class Section {
   int LineOf(std::string_view key) const;        ///< key line, or the header line
   /// The value of `key` as written in the file (e.g. "0.50", "\"sor\"").
   std::string Written(std::string_view key) const;
+  /// A node of this section's document (e.g. an array element) as written.
+  std::string WrittenNode(const toml::node& node) const;
   [[noreturn]] void Fail(std::string_view key, const std::string& reason) const;
 
   /// Every key must be in `keys`, every sub-table in `subsections`.
@@ -135,7 +137,6 @@ class Section {
 
  private:
   const toml::node* Node(std::string_view key) const;
-  std::string WrittenNode(const toml::node& node) const;
   std::string MissingReason() const;
   [[noreturn]] void WrongType(std::string_view key, const char* expected) const;
 

@@ -64,6 +64,16 @@ struct StrokeSummary {
   double oil_flow_max_kg_s = 0.0;  ///< max |ṁ| [kg/s]
 };
 
+/// The stroke of crank angle θ (SPEC §1): 0 intake [0, 180), 1 compression
+/// [180, 360), 2 power [360, 540), 3 exhaust [540, 720); firing TDC opens
+/// the power stroke. Angles outside [0, 720) are taken modulo 720°.
+int StrokeOf(double crank_deg);
+
+/// The per-stroke extrema of the seed's Tables 4–6 (SPEC §7) over `steps`:
+/// min and max of h_m, max P, max |ṁ|. A stroke with no step keeps h_min
+/// +∞, h_max −∞ and zeros.
+std::array<StrokeSummary, 4> SummariseStrokes(const std::vector<CrankStepResult>& steps);
+
 enum class CycleTermination { kPeriodic, kNotPeriodic, kQuasiStatic };
 
 struct CycleSummary {
