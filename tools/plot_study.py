@@ -92,8 +92,11 @@ def trace_figure(plt, study, rows):
             ax = axes[r][c]
             for model in models:
                 sel = [row for row in rows if row["model"] == model and float(row["speed_rpm"]) == rpm]
+                # The rigid line wide and the elastic one dashed on top: both
+                # stay visible where they coincide.
                 ax.plot([float(s["crank_deg"]) for s in sel], [float(s[col]) for s in sel], label=model,
-                        color=COLOURS.get(model))
+                        color=COLOURS.get(model), lw=2.4 if model == "rigid" else 1.2,
+                        ls="-" if model == "rigid" else "--")
             ax.axvline(360.0, color="grey", lw=0.6, ls=":")
             ax.grid(alpha=0.3)
             if c == 0:

@@ -53,31 +53,42 @@ std::string FindPlotScript() {
   return "";
 }
 
+/// The interpreter: $RINGSIM_PYTHON, else Debian's /usr/bin/python3 (where
+/// python3-matplotlib installs; a python3 earlier on PATH, e.g. pyenv's,
+/// may lack it), else python3 on PATH.
+std::string Python() {
+  if (const char* env = std::getenv("RINGSIM_PYTHON")) return env;
+  std::error_code ec;
+  if (fs::exists("/usr/bin/python3", ec)) return "/usr/bin/python3";
+  return "python3";
+}
+
 /// Draws the figures; returns "" when they were written, else why not.
 std::string Plot(const std::string& dir, bool quiet) {
   const std::string script = FindPlotScript();
   if (script.empty()) return "tools/plot_study.py not found (set RINGSIM_TOOLS_DIR)";
-  const std::string cmd = "python3 " + ShellQuoted(script) + " " + ShellQuoted(dir) + " >/dev/null" +
-                          (quiet ? " 2>/dev/null" : "");
+  const std::string python = Python();
+  const std::string cmd = ShellQuoted(python) + " " + ShellQuoted(script) + " " + ShellQuoted(dir) +
+                          " >/dev/null" + (quiet ? " 2>/dev/null" : "");
   const int status = std::system(cmd.c_str());
   if (status == 0) return "";
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  if (code == 127) return "python3 not found";
-  return "python3 " + script + " exited with " + std::to_string(code) +
+  if (code == 127) return python + " not found (set RINGSIM_PYTHON)";
+  return python + " " + script + " exited with " + std::to_string(code) +
          " (it needs python3-matplotlib; draw them later with: python3 tools/plot_study.py " + dir + ")";
 }
 
 void PrintRuns(const inverse::RingModelStudyResult& result) {
-  std::printf("%-20s %-13s %7s %14s %10s %12s %8s\n", "run", "termination", "cycles", "mean_power_W",
-              "fmep_Pa", "coupling_it", "time_s");
+  std::printf("%-20s %-13s %7s %14s %10s %12s %10s %8s\n", "run", "termination", "cycles", "mean_power_W",
+              "fmep_Pa", "coupling_it", "max_w_um", "time_s");
   for (const auto& r : result.runs) {
     const auto& s = r.summary;
     const char* termination = s.termination == cycle::CycleTermination::kPeriodic      ? "periodic"
                               : s.termination == cycle::CycleTermination::kQuasiStatic ? "quasi_static"
                                                                                        : "NOT PERIODIC";
-    std::printf("%-20s %-13s %7d %14.3f %10.1f %12.2f %8.1f\n", RunName(r).c_str(), termination,
+    std::printf("%-20s %-13s %7d %14.3f %10.1f %12.2f %10.4f %8.1f\n", RunName(r).c_str(), termination,
                 s.cycles_to_periodic, s.cycle_mean_power_W, s.fmep_Pa, s.mean_coupling_iterations,
-                s.wall_time_s);
+                r.ring_deflection_max_um, s.wall_time_s);
   }
 }
 

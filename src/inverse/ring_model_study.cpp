@@ -92,7 +92,9 @@ const RingModelRun* RingModelStudyResult::FirstFailure() const {
 io::ProblemDocument StudyRunDocument(const io::ProblemDocument& document, ring::RingModel model,
                                      double speed_rpm) {
   io::ProblemDocument d = document;
-  d.SetLiteral("ring.model", "\"" + ModelName(model) + "\"");
+  std::string literal = "\"";
+  (literal += ModelName(model)) += '"';
+  d.SetLiteral("ring.model", literal);
   d.SetNumber("engine.speed_rpm", speed_rpm);
   return d;
 }
@@ -135,8 +137,14 @@ RingModelStudyResult RunRingModelStudy(const io::ProblemDocument& document, cons
         };
         const cycle::CycleResult r = cycle::SimulateCycle(problem, options);
         run.strokes = StrokeTableFigures(r.steps);
-        for (const auto& step : r.steps)
+        for (const auto& step : r.steps) {
           if (step.crank_deg >= lo && step.crank_deg <= hi) run.tdc_steps.push_back(step);
+          run.ring_deflection_max_um =
+              std::max({run.ring_deflection_max_um, std::abs(step.ring_deflection_min_m) * 1e6,
+                        std::abs(step.ring_deflection_max_m) * 1e6});
+          run.film_variation_max_um =
+              std::max(run.film_variation_max_um, (step.delta_max_m - step.delta_min_m) * 1e6);
+        }
         run.summary = r.summary;
         run.ok = true;
       } catch (const Cancelled&) {
@@ -144,7 +152,7 @@ RingModelStudyResult RunRingModelStudy(const io::ProblemDocument& document, cons
       } catch (const InputError& e) {
         run.message = std::string("input error: ") + e.what();
       } catch (const SolverError& e) {
-        run.message = std::string("solver error: ") + e.what();
+        run.message = e.what();  // names the crank angle, iteration and residual
       } catch (const std::exception& e) {
         run.message = std::string("error: ") + e.what();
       }

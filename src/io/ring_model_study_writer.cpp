@@ -145,6 +145,8 @@ std::string RingModelStudyJson(const std::string& problem_name, const RingModelS
       o["max_balance_residual"] = Num(sum.max_balance_residual);
       o["mean_coupling_iterations"] = Num(sum.mean_coupling_iterations);
       o["max_coupling_iterations"] = sum.max_coupling_iterations;
+      o["ring_deflection_max_um"] = Num(r.ring_deflection_max_um);
+      o["film_variation_max_um"] = Num(r.film_variation_max_um);
       runs.push_back(o);
     }
   j["runs"] = runs;

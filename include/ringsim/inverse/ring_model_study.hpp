@@ -53,10 +53,17 @@ struct RingModelRun {
   double speed_rpm = 0.0;
   bool ok = false;
   bool cancelled = false;  ///< stopped (or never started) because another run failed
-  std::string message;     ///< when !ok and !cancelled: why, naming the crank angle for a solver failure
+  /// When !ok and !cancelled: why. A solver failure's own message ("crank
+  /// angle θ deg (cycle n): …"); other errors prefixed "input error: " or "error: ".
+  std::string message;
   std::array<StrokeFigures, 4> strokes{};
   /// The steps of the periodic cycle within trace_window_deg of 360°.
   std::vector<cycle::CrankStepResult> tdc_steps;
+  /// Over the periodic cycle: the largest |w| of the elastic ring's radial
+  /// deflection (0 for the rigid ring) and the largest variation of the
+  /// film's reference around the ring, Δ_max − Δ_min (CrankStepResult) [µm].
+  double ring_deflection_max_um = 0.0;
+  double film_variation_max_um = 0.0;
   cycle::CycleSummary summary;
 };
 

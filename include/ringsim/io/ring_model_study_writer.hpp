@@ -31,7 +31,8 @@ double StrokeValue(const inverse::StrokeFigures& f, StudyQuantity q);
 /// results → model → rpm → stroke → {h_min_um, h_max_um, power_max_W,
 /// oil_flow_max_g_s}, differences_pct (both models only) → rpm → stroke →
 /// the same keys, runs (per run: model, speed_rpm, termination, message,
-/// cycles_to_periodic, cycle_mean_power_W, fmep_Pa, coupling iterations).
+/// cycles_to_periodic, cycle_mean_power_W, fmep_Pa, max_balance_residual,
+/// coupling iterations, ring_deflection_max_um, film_variation_max_um).
 /// No timings, so two runs of one study compare byte for byte. Every run
 /// must be ok.
 std::string RingModelStudyJson(const std::string& problem_name, const inverse::RingModelStudy& study,
