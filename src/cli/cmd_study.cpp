@@ -119,7 +119,8 @@ int RunStudy(const StudyArgs& args) {
       // A study is complete or nothing: name the run and where it failed.
       std::string also;
       for (const auto& r : result.runs)
-        if (!r.ok && &r != bad) also += (also.empty() ? "" : ", ") + RunName(r) + (r.cancelled ? " (stopped)" : " (failed)");
+        if (!r.ok && &r != bad)
+          also += (also.empty() ? "" : ", ") + RunName(r) + (r.cancelled ? " (stopped)" : " (failed)");
       throw SolverError("study run " + RunName(*bad) + " failed: " + bad->message +
                         (also.empty() ? "" : "; not finished either: " + also) + "; no study outputs written");
     }

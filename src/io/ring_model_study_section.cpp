@@ -60,30 +60,32 @@ inverse::RingModelStudy ReadRingModelStudySection(const ProblemDocument& documen
   const auto models = ArrayElements(s, table, "models", "ring models (\"rigid\", \"elastic\")");
   if (!models.empty()) study.models.clear();
   for (const Element& e : models) {
+    const std::string written = s.WrittenNode(*e.node);
     const auto* name = e.node->as_string();
-    if (!name) throw InputError(file, e.line, e.name, "expected a model name (a string), got " + s.WrittenNode(*e.node));
+    if (!name) throw InputError(file, e.line, e.name, "expected a model name (a string), got " + written);
     const auto model = FromString<ring::RingModel>(name->get());
     if (!model)
       throw InputError(file, e.line, e.name,
-                       "unknown model " + s.WrittenNode(*e.node) + "; allowed values are " + AllowedNames<ring::RingModel>());
+                       "unknown model " + written + "; allowed values are " + AllowedNames<ring::RingModel>());
     for (ring::RingModel m : study.models)
-      if (m == *model) throw InputError(file, e.line, e.name, s.WrittenNode(*e.node) + " is listed twice");
+      if (m == *model) throw InputError(file, e.line, e.name, written + " is listed twice");
     study.models.push_back(*model);
   }
 
   const auto speeds = ArrayElements(s, table, "speeds_rpm", "engine speeds [rpm]");
   if (!speeds.empty()) study.speeds_rpm.clear();
   for (const Element& e : speeds) {
+    const std::string written = s.WrittenNode(*e.node);
     double v = 0.0;
     if (const auto* i = e.node->as_integer())
       v = static_cast<double>(i->get());
     else if (const auto* f = e.node->as_floating_point())
       v = f->get();
     else
-      throw InputError(file, e.line, e.name, "expected a speed in rpm (a number), got " + s.WrittenNode(*e.node));
-    if (!(std::isfinite(v) && v > 0.0)) throw InputError(file, e.line, e.name, s.WrittenNode(*e.node) + " must be > 0");
+      throw InputError(file, e.line, e.name, "expected a speed in rpm (a number), got " + written);
+    if (!(std::isfinite(v) && v > 0.0)) throw InputError(file, e.line, e.name, written + " must be > 0");
     for (double w : study.speeds_rpm)
-      if (w == v) throw InputError(file, e.line, e.name, s.WrittenNode(*e.node) + " is listed twice");
+      if (w == v) throw InputError(file, e.line, e.name, written + " is listed twice");
     study.speeds_rpm.push_back(v);
   }
 

@@ -209,10 +209,11 @@ std::string StudyTablesMarkdown(const std::string& problem_name, const RingModel
       for (std::size_t s = 0; s < study.speeds_rpm.size(); ++s) {
         for (std::size_t m = 0; m < study.models.size(); ++m)
           ((out += ' ') += Fixed(StrokeValue(RunOf(study, result, m, s).strokes[k], q), digits)) += " |";
-        if (pair)
-          ((out += ' ') += Percent(inverse::PercentDifference(StrokeValue(RunOf(study, result, ri, s).strokes[k], q),
-                                                              StrokeValue(RunOf(study, result, ei, s).strokes[k], q)))) +=
-              " |";
+        if (pair) {
+          const double d = inverse::PercentDifference(StrokeValue(RunOf(study, result, ri, s).strokes[k], q),
+                                                      StrokeValue(RunOf(study, result, ei, s).strokes[k], q));
+          ((out += ' ') += Percent(d)) += " |";
+        }
       }
       out += "\n";
     }
