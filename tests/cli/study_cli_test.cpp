@@ -1,7 +1,8 @@
 // `ringsim study` end to end on a tiny motored study (2D film 30 × 12, 6°
 // steps, two speeds): study.json's keys, the rigid and elastic rings in a
 // round bore under uniform loads agree (SPEC §6), --json prints study.json,
-// and a run that fails names itself and its crank angle and writes nothing.
+// the figures are drawn when matplotlib is there, and a run that fails names
+// itself and its crank angle and writes nothing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -106,6 +107,20 @@ TEST(StudyCli, TinyStudyRigidEqualsElasticInARoundBore) {
   ASSERT_EQ(json.code, 0) << json.out;
   EXPECT_EQ(nlohmann::json::parse(json.out), j);  // threads do not change the results
   EXPECT_EQ(Slurp(dir / "o2" / "study.json"), Slurp(out / "study.json"));
+  fs::remove_all(dir);
+}
+
+TEST(StudyCli, DrawsTheFiguresWhenMatplotlibIsThere) {
+  const fs::path dir = FreshTempDir("study_cli_plots");
+  const fs::path problem = Write(dir, "tiny.toml", Replace(kTiny, "speeds_rpm = [1000, 2000]", "speeds_rpm = [1500]"));
+  const auto run = RunCli("study " + problem.string() + " -q -o " + (dir / "out").string());
+  ASSERT_EQ(run.code, 0) << run.out;  // no matplotlib is not an error
+  if (run.out.find("figures not drawn") != std::string::npos) {
+    fs::remove_all(dir);
+    GTEST_SKIP() << run.out;
+  }
+  for (const char* png : {"fig5_film.png", "fig6_7_friction_tdc.png", "fig8_friction_power.png", "fig9_oil_flow.png"})
+    EXPECT_GT(fs::file_size(dir / "out" / png), 1000u) << png;
   fs::remove_all(dir);
 }
 
