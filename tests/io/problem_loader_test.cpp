@@ -29,7 +29,8 @@ constexpr const char* kShipped[] = {"seed_engine_1000rpm",       "seed_engine_15
                                     "starved_ring",              "coated_ring_section",
                                     "sweep_tension_crown",       "bore_distortion_2d",
                                     "bore_distortion_2d_elastic",
-                                    "uq_calibrated",             "seed_rigid_vs_elastic"};
+                                    "uq_calibrated",             "seed_rigid_vs_elastic",
+                                    "seed_rigid_vs_elastic_distorted"};
 
 class ShippedProblem : public ::testing::TestWithParam<const char*> {};
 
