@@ -64,8 +64,14 @@ void SectionModel::Assemble() {
     outer[2 * B + 2] = outer[2 * B + 1] + 1 + 2 * m;
   }
   const int nnz = outer[2 * nn];
-  std::vector<int> inner(nnz);
-  std::vector<double> values(nnz, 0.0);
+  // Filled in place (no copy of ~40 MB: each fresh page costs a fault).
+  const int n = 2 * nn;
+  K_.resize(n, n);
+  K_.resizeNonZeros(nnz);
+  std::copy(outer.begin(), outer.end(), K_.outerIndexPtr());
+  int* inner = K_.innerIndexPtr();
+  double* values = K_.valuePtr();
+  std::fill(values, values + nnz, 0.0);
   for (int B = 0; B < nn; ++B) {
     int k = outer[2 * B];
     inner[k++] = 2 * B;
@@ -106,8 +112,6 @@ void SectionModel::Assemble() {
       }
     }
   }
-  const int n = 2 * nn;
-  K_ = Eigen::Map<const Eigen::SparseMatrix<double>>(n, n, nnz, outer.data(), inner.data(), values.data());
   assemble_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
