@@ -1,7 +1,7 @@
 // Sparse SPD solve (see header).
 #include "spd_solve.hpp"
 
-#include "large_pages.hpp"
+#include "cholmod_setup.hpp"
 
 #include "ringsim/common/input_error.hpp"
 
@@ -15,7 +15,7 @@ namespace ringsim::section::detail {
 
 Eigen::VectorXd SolveSpd(const Eigen::SparseMatrix<double>& lower, const Eigen::VectorXd& b) {
 #ifdef RINGSIM_HAVE_CHOLMOD
-  UseLargePagesForCholmod();
+  ConfigureCholmod();
   Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> f;
   f.setMode(Eigen::CholmodAuto);
   // AMD only: on the section meshes it gives the fill of METIS/NESDIS at a

@@ -1,4 +1,4 @@
-// CHOLMOD's large-page allocator (section/large_pages): SuiteSparse's
+// CHOLMOD's large-page allocator (section/cholmod_setup): SuiteSparse's
 // malloc/calloc/realloc/free keep their contracts across the 2 MB switch
 // (contents kept through realloc in both directions, calloc zeroed), large
 // blocks are huge-page aligned, and a block malloc'd before the switch
@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "section/large_pages.hpp"
+#include "section/cholmod_setup.hpp"
 
 #ifdef RINGSIM_HAVE_CHOLMOD
 #include <SuiteSparse_config.h>
@@ -34,11 +34,11 @@ bool Holds(const void* p, std::size_t n, unsigned char seed, bool whole = true) 
   return !whole || b[n - 1] == seed;
 }
 
-TEST(LargePages, AllocatorKeepsTheSuiteSparseContracts) {
+TEST(CholmodSetup, AllocatorKeepsTheSuiteSparseContracts) {
   void* foreign = std::malloc(3 * kMiB);  // as another SuiteSparse user's block
   Fill(foreign, 3 * kMiB, 7);
-  UseLargePagesForCholmod();
-  UseLargePagesForCholmod();  // idempotent
+  ConfigureCholmod();
+  ConfigureCholmod();  // idempotent
   auto& c = SuiteSparse_config;
 
   void* small = c.malloc_func(1000);

@@ -1,6 +1,13 @@
 #pragma once
-// Private to src/section: CHOLMOD's memory on transparent huge pages.
+// Private to src/section: CHOLMOD set up for the section solve (issue 7,
+// 20 000 quadratic elements in ≤ 1 s), once per process.
 //
+// Threads: CHOLMOD's supernodal loops ask OpenMP for 4 threads (compiled
+// in), and a threaded OpenBLAS behind its BLAS calls keeps a pool; on two
+// shared cores both spin-wait against each other and the rest of the
+// machine (3–7 s of CPU for ~1 s of work). Both are made single-threaded.
+//
+// Memory:
 // A 20 000-element quadratic section factorises into ~100 MB of supernodes
 // (issue 7); CHOLMOD allocates and first touches them afresh on every
 // solve. With 4 KB pages that is ~50 000 page faults per solve, which on
@@ -13,8 +20,9 @@
 
 namespace ringsim::section::detail {
 
-/// Points SuiteSparse's allocator at the large-page one, once per process
-/// (thread-safe; later calls do nothing).
-void UseLargePagesForCholmod();
+/// OpenMP regions on the calling thread, OpenBLAS on one thread, and
+/// SuiteSparse's allocator on large pages; once per process (thread-safe;
+/// later calls do nothing).
+void ConfigureCholmod();
 
 }  // namespace ringsim::section::detail

@@ -1,7 +1,8 @@
-// CHOLMOD's memory on transparent huge pages (see header).
-#include "large_pages.hpp"
+// CHOLMOD's threads and memory for the section solve (see header).
+#include "cholmod_setup.hpp"
 
 #ifdef RINGSIM_HAVE_CHOLMOD
+#include <dlfcn.h>
 #include <malloc.h>
 #include <sys/mman.h>
 
@@ -89,9 +90,23 @@ void* Reallocate(void* p, std::size_t size) {
 
 }  // namespace
 
-void UseLargePagesForCholmod() {
+void ConfigureCholmod() {
   static std::once_flag once;
   std::call_once(once, [] {
+    // CHOLMOD's supernodal loops ask OpenMP for 4 threads (compiled in),
+    // which on two shared cores spin-wait against each other and the rest
+    // of the machine: 3–7 s of CPU per 20k-element solve for ~1 s of work.
+    // max-active-levels 0 makes every OpenMP region run on the calling
+    // thread (ringsim itself uses no OpenMP). Looked up at run time: a
+    // CHOLMOD built without OpenMP loads no OpenMP runtime.
+    using SetLevels = void (*)(int);
+    if (auto* set_levels = reinterpret_cast<SetLevels>(dlsym(RTLD_DEFAULT, "omp_set_max_active_levels")))
+      set_levels(0);
+    // The same for a threaded OpenBLAS behind CHOLMOD's BLAS calls: its
+    // pool busy-waits between the supernodes' small products.
+    using SetThreads = void (*)(int);
+    if (auto* set_threads = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+      set_threads(1);
     SuiteSparse_config.malloc_func = Allocate;
     SuiteSparse_config.calloc_func = AllocateZeroed;
     SuiteSparse_config.realloc_func = Reallocate;
@@ -99,7 +114,7 @@ void UseLargePagesForCholmod() {
   });
 }
 #else
-void UseLargePagesForCholmod() {}
+void ConfigureCholmod() {}
 #endif
 
 }  // namespace ringsim::section::detail
