@@ -67,6 +67,13 @@ class StepHistory {
     h_ = {h_min_m, h_[0], h_[1]};
     count_ = std::min(count_ + 1, 3);
   }
+  /// The extrapolated h_m alone (JFO keeps its own p–θ warm start); 0 as
+  /// Extrapolate.
+  double ExtrapolateFilm() const {
+    if (count_ < 2) return 0.0;
+    const double h = count_ == 3 ? 3.0 * h_[0] - 3.0 * h_[1] + h_[2] : 2.0 * h_[0] - h_[1];
+    return h >= 0.5 * h_[0] && h <= 2.0 * h_[0] ? h : 0.0;
+  }
   /// Writes the extrapolated interior pressures (≥ p_cav) into p_Pa and
   /// returns the extrapolated h_m they belong to; 0 when there is not
   /// enough history or the extrapolation leaves [h/2, 2h] of the last step
@@ -130,6 +137,9 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
   // it keeps the plain warm start (and JFO its own θ history). The 2D film
   // keeps its own warm start too (StepHistory holds one slice).
   const bool extrapolate = !jfo && problem.reynolds.method == reynolds::Method::kLcp && !model.two_d();
+  // JFO in 1D: only h_m is extrapolated; the p–θ field follows it through
+  // the solver's own uniform-shift predictor (JfoPredictUniformShift).
+  const bool extrapolate_film = jfo && !model.two_d();
   StepHistory history(model.grid().nodes());
   double content_start = TotalOilContent_kg(model, prev.rho_h_kg_m2);  // before the current cycle
   double reported_start = 0.0;    // ... of the reported cycle
@@ -191,6 +201,10 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       // LCP with Swift–Stieber: start from h_m and p extrapolated together
       // (StepHistory). The pressures then belong to that h_m, which tells
       // the solver's dp/dh_m predictor there is nothing to shift.
+      if (extrapolate_film) {
+        const double h_x = history.ExtrapolateFilm();
+        if (h_x > 0.0) guess = h_x;
+      }
       if (extrapolate && ws.reynolds.warm) {
         const double h_x = history.Extrapolate(problem.reynolds.cavitation_pressure_Pa, ws.reynolds.p_Pa);
         if (h_x > 0.0) guess = ws.last_h_min_m = h_x;
@@ -283,7 +297,7 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
 
       prev.h_before_m = prev.h_min_m;
       prev.h_min_m = bal.h_min_m;
-      if (extrapolate) history.Push(bal.h_min_m, ws.reynolds.p_Pa);
+      if (extrapolate || extrapolate_film) history.Push(bal.h_min_m, ws.reynolds.p_Pa);
       // Squeeze history: the oil content ρh, or ρθh with the film fraction
       // transported by JFO (SPEC §5), which makes reformation mass-conserving.
       OilContentPerNode(model, ws, prev.rho_h_kg_m2);
