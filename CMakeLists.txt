@@ -81,6 +81,12 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(ringsim PRIVATE RINGSIM_HAVE_MPI)
 endif()
 
+# The robustness sweep (issue 9, docs/reliability.md): random valid problems,
+# each cycle in a child process under a time limit. A sample runs in ctest.
+add_executable(ringsim_robustness tools/robustness/robustness_sweep.cpp)
+target_link_libraries(ringsim_robustness PRIVATE ringsim_core)
+target_compile_definitions(ringsim_robustness PRIVATE RINGSIM_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems")
+
 if(RINGSIM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -12,10 +12,10 @@ foreach(module IN LISTS RINGSIM_TEST_MODULES)
     continue()
   endif()
   set(target test_${module})
-  add_executable(${target} ${module_sources})
+  add_executable(${target} ${module_sources} ${CMAKE_CURRENT_SOURCE_DIR}/common/test_main.cpp)
   # White-box tests may include the modules' private headers (src/<module>/*.hpp).
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(${target} PRIVATE ringsim_core nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE ringsim_core nlohmann_json::nlohmann_json GTest::gtest)
   target_compile_definitions(${target} PRIVATE
     RINGSIM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     RINGSIM_PROBLEMS_DIR="${PROJECT_SOURCE_DIR}/problems"
@@ -32,3 +32,10 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
                    -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data -DWORK=${CMAKE_CURRENT_BINARY_DIR}/uq_mpi
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/uq_mpi_test.cmake)
 endif()
+
+# Robustness sweep sample (issue 9, part 3): 24 random valid problems, each in
+# a child process with a 30 s limit; no silent failure, at most 1 reported.
+# The full sweep (300 problems) is the documented command in docs/reliability.md.
+add_test(NAME Robustness.SweepSample
+         COMMAND ringsim_robustness --count 24 --seed 1 --timeout-s 30 --max-reported 1)
+set_tests_properties(Robustness.SweepSample PROPERTIES TIMEOUT 300)

@@ -40,6 +40,7 @@ int RunSimulate(const SimulateArgs& args) {
     }
     const cycle::CycleResult result = cycle::SimulateCycle(problem, run);
     if (!args.quiet) std::fprintf(stderr, "\r%-40s\r", "");
+    for (const std::string& w : result.summary.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     const std::string dir = args.out_dir.empty() ? "out/" + problem.name : args.out_dir;
     io::WriteCycleOutputs(dir, problem, result);
     if (args.json) {

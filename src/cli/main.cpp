@@ -2,8 +2,10 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "ringsim/common/fp_exceptions.hpp"
 
 int main(int argc, char** argv) {
+  ringsim::EnableFloatingPointExceptions();  // debug builds: trap NaN-making operations (issue 9)
   CLI::App app{"ringsim — piston compression ring / cylinder liner tribology simulator"};
   app.require_subcommand(1);
 

@@ -13,6 +13,7 @@
 #include "ringsim/cycle/conjunction.hpp"
 #include "ringsim/cycle/elastic_coupling.hpp"
 #include "ringsim/cycle/liner_film.hpp"
+#include "ringsim/cycle/plausibility.hpp"
 #include "ringsim/cycle/radial_balance.hpp"
 #include "ringsim/engine/engine.hpp"
 
@@ -371,6 +372,10 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
   sum.mean_coupling_iterations = step_count > 0 ? static_cast<double>(couplings) / step_count : 0.0;
   sum.max_coupling_iterations = most_couplings;
   SummariseStrokes(result);
+  // Issue 9: never a NaN in a result (SolverError naming the angle and
+  // quantity), and a finite but implausible one flagged.
+  CheckFiniteResult(result);
+  sum.warnings = PlausibilityWarnings(problem, result);
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

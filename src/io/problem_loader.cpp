@@ -30,10 +30,55 @@ using detail::Section;
 constexpr double kCycleDeg = 720.0;  // SPEC §1
 
 // Ranges specific to single keys (file units).
-constexpr Range kAboveOne{1.0, 1e308, true, false};
-constexpr Range kOpenUnit{0.0, 1.0, true, true};        // (0, 1)
 constexpr Range kSorRelaxation{0.0, 2.0, true, true};   // (0, 2), seed Eq. 19
 constexpr Range kClosedCycleDeg{180.0, 540.0, false, true};  // combustion in the closed cycle
+
+// Physical ranges (file units; docs/formats.md, "allowed"): generous, so
+// that any engine from a model engine to a marine two-stroke fits, but
+// finite, so that a slip of the exponent (face_width_mm = 1e306) is an
+// input error and not a cycle of absurd numbers. Closed [lo, hi] unless noted.
+constexpr Range Closed(double lo, double hi) { return Range{lo, hi, false, false}; }
+constexpr Range kBoreMm = Closed(10.0, 1000.0);
+constexpr Range kStrokeMm = Closed(5.0, 4000.0);
+constexpr Range kConrodMm = Closed(5.0, 10000.0);
+constexpr Range kSpeedRpm = Closed(1.0, 20000.0);
+constexpr Range kCompressionRatio{1.0, 40.0, true, false};  // (1, 40]
+constexpr Range kPolytropicIndex{1.0, 1.7, true, false};    // (1, 1.7]
+constexpr Range kManifoldBar = Closed(0.05, 10.0);
+constexpr Range kHeatReleaseJ = Closed(0.0, 1e7);
+constexpr Range kBurnDurationDeg{0.0, 180.0, true, false};  // (0, 180]
+constexpr Range kWiebeA{0.0, 20.0, true, false};            // (0, 20]
+constexpr Range kWiebeM = Closed(0.0, 10.0);
+constexpr Range kGasPressureBar{0.0, 500.0, true, false};   // (0, 500], absolute
+constexpr Range kGaugeOrFloorBar = Closed(0.0, 500.0);
+constexpr Range kFaceWidthMm = Closed(0.05, 50.0);
+constexpr Range kRadialWidthMm = Closed(0.1, 100.0);
+constexpr Range kModulusGPa = Closed(0.1, 1000.0);
+constexpr Range kSolidDensity = Closed(100.0, 25000.0);
+constexpr Range kTensionN = Closed(0.0, 50000.0);
+constexpr Range kCrownUm = Closed(0.0, 1000.0);
+constexpr Range kBernsteinUm = Closed(-1000.0, 1000.0);
+constexpr Range kTemperatureC = Closed(-40.0, 350.0);
+constexpr Range kRoughnessUm = Closed(0.0, 20.0);
+constexpr Range kRoughnessGroup{0.0, 10.0, true, false};    // (0, 10]
+constexpr Range kEyringMPa = Closed(0.0, 1000.0);
+constexpr Range kBoundaryShear = Closed(0.0, 5.0);
+constexpr Range kNu40cSt = Closed(1.0, 10000.0);
+constexpr Range kNu100cSt = Closed(0.5, 1000.0);
+constexpr Range kDynamicViscosityMPaS = Closed(0.1, 10000.0);
+constexpr Range kOilDensity = Closed(500.0, 2000.0);
+constexpr Range kThermalExpansion = Closed(0.0, 0.01);
+constexpr Range kDowsonHigginson = Closed(0.0, 10.0);
+constexpr Range kPressureViscosity = Closed(0.0, 100.0);
+constexpr Range kCrossBeta = Closed(0.0, 1.0);
+constexpr Range kCrossK{0.0, 2.0, true, false};             // (0, 2]
+constexpr Range kSupplyFilmUm{0.0, 1000.0, true, false};    // (0, 1000]
+constexpr Range kCavitationKPa = Closed(0.0, 1000.0);
+constexpr Range kSolverTolerance{0.0, 0.1, true, false};    // (0, 0.1]
+constexpr Range kCrankStepDeg = Closed(0.01, 90.0);
+constexpr Range kPeriodicToleranceNm{0.0, 1e6, true, false};  // (0, 1 mm]
+constexpr Range kLoadTolerance{0.0, 0.1, true, false};      // (0, 0.1]
+constexpr double kMaxGasPressure_Pa = 500e5;                // as kGasPressureBar, for the traces
 
 // A data file named in the problem: the label used in messages (relative to
 // where the user works) and the absolute path stored for ToToml.
@@ -80,6 +125,9 @@ CrankTrace ReadPressureTrace(const Section& sec, const std::string& base_dir,
     if (!(p.values[i] > 0.0))
       throw InputError(csv.file(), csv.line_of_row(i), p.name,
                        FormatNumber(written[i]) + " must be > 0 (absolute pressure)");
+    if (!(p.values[i] <= kMaxGasPressure_Pa))
+      throw InputError(csv.file(), csv.line_of_row(i), p.name,
+                       FormatNumber(written[i]) + " exceeds 500 bar (the plausible range of cylinder pressures)");
   }
   CrankTrace trace(crank, std::move(p.values));
   std::string why;
@@ -122,10 +170,10 @@ void ReadProfileTable(const Section& sec, double face_width_m, const std::string
 
 void ReadEngine(const Section& e, engine::EngineGeometry* g) {
   e.CheckKeys({"bore_mm", "stroke_mm", "conrod_mm", "speed_rpm"});
-  e.RequireSi("bore_mm", detail::kMilli, detail::kPositive, &g->bore_m);
-  e.RequireSi("stroke_mm", detail::kMilli, detail::kPositive, &g->stroke_m);
-  e.RequireSi("conrod_mm", detail::kMilli, detail::kPositive, &g->conrod_m);
-  e.RequireSi("speed_rpm", detail::kSame, detail::kPositive, &g->speed_rpm);
+  e.RequireSi("bore_mm", detail::kMilli, kBoreMm, &g->bore_m);
+  e.RequireSi("stroke_mm", detail::kMilli, kStrokeMm, &g->stroke_m);
+  e.RequireSi("conrod_mm", detail::kMilli, kConrodMm, &g->conrod_m);
+  e.RequireSi("speed_rpm", detail::kSame, kSpeedRpm, &g->speed_rpm);
   // √(1 − (r/l)² sin²θ) must stay real: l > r (SPEC §2).
   if (!(g->conrod_m > g->crank_radius_m()))
     e.Fail("conrod_mm", e.Written("conrod_mm") + " must exceed the crank radius " +
@@ -151,21 +199,21 @@ void ReadCylinderPressure(const Section& c, const std::string& base_dir,
   engine::WiebeModel& w = cp->wiebe;
   switch (cp->source) {
     case S::kWiebe:
-      c.ReadSi("compression_ratio", detail::kSame, kAboveOne, &w.compression_ratio);
-      c.ReadSi("polytropic_index", detail::kSame, kAboveOne, &w.polytropic_index);
-      c.ReadSi("intake_pressure_bar", detail::kBar, detail::kPositive, &w.intake_pressure_Pa);
-      c.ReadSi("exhaust_pressure_bar", detail::kBar, detail::kPositive, &w.exhaust_pressure_Pa);
-      c.ReadSi("heat_release_J", detail::kSame, detail::kNonNegative, &w.heat_release_J);
+      c.ReadSi("compression_ratio", detail::kSame, kCompressionRatio, &w.compression_ratio);
+      c.ReadSi("polytropic_index", detail::kSame, kPolytropicIndex, &w.polytropic_index);
+      c.ReadSi("intake_pressure_bar", detail::kBar, kManifoldBar, &w.intake_pressure_Pa);
+      c.ReadSi("exhaust_pressure_bar", detail::kBar, kManifoldBar, &w.exhaust_pressure_Pa);
+      c.ReadSi("heat_release_J", detail::kSame, kHeatReleaseJ, &w.heat_release_J);
       c.ReadSi("combustion_start_deg", detail::kSame, kClosedCycleDeg, &w.combustion_start_deg);
-      c.ReadSi("combustion_duration_deg", detail::kSame, detail::kPositive, &w.combustion_duration_deg);
-      c.ReadSi("wiebe_a", detail::kSame, detail::kPositive, &w.wiebe_a);
-      c.ReadSi("wiebe_m", detail::kSame, detail::kNonNegative, &w.wiebe_m);
+      c.ReadSi("combustion_duration_deg", detail::kSame, kBurnDurationDeg, &w.combustion_duration_deg);
+      c.ReadSi("wiebe_a", detail::kSame, kWiebeA, &w.wiebe_a);
+      c.ReadSi("wiebe_m", detail::kSame, kWiebeM, &w.wiebe_m);
       break;
     case S::kTrace:
       cp->trace = ReadPressureTrace(c, base_dir, trace_file);
       break;
     case S::kConstant:
-      c.RequireSi("pressure_bar", detail::kBar, detail::kPositive, &cp->constant_Pa);
+      c.RequireSi("pressure_bar", detail::kBar, kGasPressureBar, &cp->constant_Pa);
       break;
   }
 }
@@ -183,10 +231,10 @@ void ReadBelowRing(const Section& b, const std::string& base_dir, engine::BelowR
   switch (br->model) {
     case M::kFraction:
       b.ReadSi("fraction", detail::kSame, detail::kUnitInterval, &br->fraction);
-      b.ReadSi("floor_bar", detail::kBar, detail::kNonNegative, &br->floor_Pa);
+      b.ReadSi("floor_bar", detail::kBar, kGaugeOrFloorBar, &br->floor_Pa);
       break;
     case M::kConstant:
-      b.RequireSi("pressure_bar", detail::kBar, detail::kNonNegative, &br->constant_Pa);
+      b.RequireSi("pressure_bar", detail::kBar, kGaugeOrFloorBar, &br->constant_Pa);
       break;
     case M::kTrace:
       br->trace = ReadPressureTrace(b, base_dir, trace_file);
@@ -198,12 +246,12 @@ void ReadRing(const Section& r, cycle::RingSpec* ring) {
   r.CheckKeys({"face_width_mm", "radial_width_mm", "youngs_modulus_GPa", "poisson_ratio",
                "density_kg_m3", "tangential_tension_N", "gap_width_mm", "model"},
               {"profile", "structure"});
-  r.RequireSi("face_width_mm", detail::kMilli, detail::kPositive, &ring->face_width_m);
-  r.ReadSi("radial_width_mm", detail::kMilli, detail::kPositive, &ring->radial_width_m);
-  r.ReadSi("youngs_modulus_GPa", detail::kGiga, detail::kPositive, &ring->youngs_modulus_Pa);
+  r.RequireSi("face_width_mm", detail::kMilli, kFaceWidthMm, &ring->face_width_m);
+  r.ReadSi("radial_width_mm", detail::kMilli, kRadialWidthMm, &ring->radial_width_m);
+  r.ReadSi("youngs_modulus_GPa", detail::kGiga, kModulusGPa, &ring->youngs_modulus_Pa);
   r.ReadSi("poisson_ratio", detail::kSame, detail::kPoisson, &ring->poisson_ratio);
-  r.ReadSi("density_kg_m3", detail::kSame, detail::kPositive, &ring->density_kg_m3);
-  r.RequireSi("tangential_tension_N", detail::kSame, detail::kNonNegative, &ring->tangential_tension_N);
+  r.ReadSi("density_kg_m3", detail::kSame, kSolidDensity, &ring->density_kg_m3);
+  r.RequireSi("tangential_tension_N", detail::kSame, kTensionN, &ring->tangential_tension_N);
   r.ReadSi("gap_width_mm", detail::kMilli, detail::kNonNegative, &ring->gap_width_m);
 }
 
@@ -226,8 +274,12 @@ void ReadBore(const Section& s, const std::string& base_dir, double bore_m, cycl
         if (orders[j] == n) s.Fail("distortion_orders", "order " + Pretty(n) + " is given twice");
       bore->orders.push_back(static_cast<int>(n));
     }
-    s.RequireSiArray("distortion_cos_um", detail::kMicro, 1, &bore->cos_m);
-    if (s.Has("distortion_sin_um")) s.RequireSiArray("distortion_sin_um", detail::kMicro, 1, &bore->sin_m);
+    // Within 1 % of the bore, as a bore table's deviations: beyond that it is not a distortion.
+    const double limit_um = std::round(bore_m * 1e7) / 1e3;  // 1 % of the bore in µm, to 1 nm
+    const Range amplitude{-limit_um, limit_um, false, false};
+    s.RequireSiArray("distortion_cos_um", detail::kMicro, 1, &bore->cos_m, amplitude);
+    if (s.Has("distortion_sin_um"))
+      s.RequireSiArray("distortion_sin_um", detail::kMicro, 1, &bore->sin_m, amplitude);
     else bore->sin_m.assign(bore->orders.size(), 0.0);
     for (const char* key : {"distortion_cos_um", "distortion_sin_um"}) {
       const auto& v = std::string_view(key) == "distortion_cos_um" ? bore->cos_m : bore->sin_m;
@@ -279,11 +331,11 @@ void ReadProfile(const Section& s, double face_width_m, const std::string& base_
   s.OnlyWhen("file", profile->kind == K::kTable, "type = \"table\"", now);
   switch (profile->kind) {
     case K::kParabolic:
-      s.RequireSi("crown_height_um", detail::kMicro, detail::kNonNegative, &profile->crown_height_m);
+      s.RequireSi("crown_height_um", detail::kMicro, kCrownUm, &profile->crown_height_m);
       break;
     case K::kAsymmetric:
-      s.RequireSi("crown_height_top_um", detail::kMicro, detail::kNonNegative, &profile->crown_height_top_m);
-      s.RequireSi("crown_height_bottom_um", detail::kMicro, detail::kNonNegative,
+      s.RequireSi("crown_height_top_um", detail::kMicro, kCrownUm, &profile->crown_height_top_m);
+      s.RequireSi("crown_height_bottom_um", detail::kMicro, kCrownUm,
                   &profile->crown_height_bottom_m);
       break;
     case K::kTable:
@@ -293,7 +345,7 @@ void ReadProfile(const Section& s, double face_width_m, const std::string& base_
       // Any finite coefficients: the profile is shifted to min 0 over the
       // face (FaceProfile), as a table is; a constant added to all of them
       // changes nothing.
-      s.RequireSiArray("bernstein_um", detail::kMicro, 2, &profile->bernstein_m);
+      s.RequireSiArray("bernstein_um", detail::kMicro, 2, &profile->bernstein_m, kBernsteinUm);
       break;
   }
   if (s.ReadSi("offset_um", detail::kMicro, detail::kAnyValue, &profile->offset_m) &&
@@ -305,9 +357,9 @@ void ReadProfile(const Section& s, double face_width_m, const std::string& base_
 
 void ReadLiner(const Section& l, cycle::LinerSpec* liner, contact::ContactSpec* contact) {
   l.CheckKeys({"temperature_tdc_C", "temperature_bdc_C", "youngs_modulus_GPa", "poisson_ratio"});
-  l.ReadSi("temperature_tdc_C", detail::kCelsius, detail::kAboveAbsoluteZeroC, &liner->temperature_tdc_K);
-  l.ReadSi("temperature_bdc_C", detail::kCelsius, detail::kAboveAbsoluteZeroC, &liner->temperature_bdc_K);
-  l.ReadSi("youngs_modulus_GPa", detail::kGiga, detail::kPositive, &contact->liner_modulus_Pa);
+  l.ReadSi("temperature_tdc_C", detail::kCelsius, kTemperatureC, &liner->temperature_tdc_K);
+  l.ReadSi("temperature_bdc_C", detail::kCelsius, kTemperatureC, &liner->temperature_bdc_K);
+  l.ReadSi("youngs_modulus_GPa", detail::kGiga, kModulusGPa, &contact->liner_modulus_Pa);
   l.ReadSi("poisson_ratio", detail::kSame, detail::kPoisson, &contact->liner_poisson);
 }
 
@@ -319,8 +371,8 @@ void ReadRoughness(const Section& c, std::string_view ra_key, std::string_view r
   // ≥ 0: one surface may be smooth; ContactSpec::IsValid requires the
   // composite roughness to be > 0 when contact is on.
   double ra_m = 0.0;
-  if (c.ReadSi(ra_key, detail::kMicro, detail::kNonNegative, &ra_m)) *rq_m = 1.25 * ra_m;
-  c.ReadSi(rq_key, detail::kMicro, detail::kNonNegative, rq_m);
+  if (c.ReadSi(ra_key, detail::kMicro, kRoughnessUm, &ra_m)) *rq_m = 1.25 * ra_m;
+  c.ReadSi(rq_key, detail::kMicro, kRoughnessUm, rq_m);
 }
 
 void ReadContact(const Section& c, contact::ContactSpec* spec) {
@@ -332,12 +384,12 @@ void ReadContact(const Section& c, contact::ContactSpec* spec) {
   spec->enabled = model == ContactModel::kGreenwoodTripp;
   ReadRoughness(c, "liner_ra_um", "liner_rq_um", &spec->liner_rq_m);
   ReadRoughness(c, "ring_ra_um", "ring_rq_um", &spec->ring_rq_m);
-  c.ReadSi("zeta_kappa_sigma", detail::kSame, detail::kPositive, &spec->zeta_kappa_sigma);
-  c.ReadSi("sigma_over_kappa", detail::kSame, detail::kPositive, &spec->sigma_over_kappa);
+  c.ReadSi("zeta_kappa_sigma", detail::kSame, kRoughnessGroup, &spec->zeta_kappa_sigma);
+  c.ReadSi("sigma_over_kappa", detail::kSame, kRoughnessGroup, &spec->sigma_over_kappa);
   c.ReadEnum("functions", &spec->functions);
   c.ReadEnum("convention", &spec->convention);
-  c.ReadSi("eyring_stress_MPa", detail::kMega, detail::kNonNegative, &spec->eyring_stress_Pa);
-  c.ReadSi("boundary_shear_coefficient", detail::kSame, detail::kNonNegative,
+  c.ReadSi("eyring_stress_MPa", detail::kMega, kEyringMPa, &spec->eyring_stress_Pa);
+  c.ReadSi("boundary_shear_coefficient", detail::kSame, kBoundaryShear,
            &spec->boundary_shear_coefficient);
 }
 
@@ -364,31 +416,31 @@ void ReadOil(const Section& o, const cycle::LinerSpec& liner, lubricant::OilSpec
                    "dowson_higginson_b_per_GPa"})
     o.OnlyWhen(key, dh, "density_model = \"dowson_higginson\"", density_now);
 
-  o.RequireSi("kinematic_viscosity_40C_cSt", detail::kMicro, detail::kPositive,
+  o.RequireSi("kinematic_viscosity_40C_cSt", detail::kMicro, kNu40cSt,
               &oil->kinematic_viscosity_40C_m2_s);
-  o.RequireSi("kinematic_viscosity_100C_cSt", detail::kMicro, detail::kPositive,
+  o.RequireSi("kinematic_viscosity_100C_cSt", detail::kMicro, kNu100cSt,
               &oil->kinematic_viscosity_100C_m2_s);
   if (!(oil->kinematic_viscosity_100C_m2_s < oil->kinematic_viscosity_40C_m2_s))
     o.Fail("kinematic_viscosity_100C_cSt",
            o.Written("kinematic_viscosity_100C_cSt") + " must be below kinematic_viscosity_40C_cSt = " +
                o.Written("kinematic_viscosity_40C_cSt") + " (viscosity falls with temperature)");
-  o.ReadSi("dynamic_viscosity_mPa_s", detail::kMilli, detail::kPositive, &oil->isoviscous_Pa_s);
+  o.ReadSi("dynamic_viscosity_mPa_s", detail::kMilli, kDynamicViscosityMPaS, &oil->isoviscous_Pa_s);
   if (o.ReadSi("vogel_theta3_K", detail::kSame, detail::kNonNegative, &oil->vogel_theta3_K)) {
     const double t_min = std::min({liner.temperature_tdc_K, liner.temperature_bdc_K, 313.15});
     if (!(oil->vogel_theta3_K < t_min))
       o.Fail("vogel_theta3_K", o.Written("vogel_theta3_K") + " must be below " + Pretty(t_min) +
                                    " K (40 °C and the liner temperatures): Vogel diverges at θ3");
   }
-  o.ReadSi("density_kg_m3", detail::kSame, detail::kPositive, &oil->density_kg_m3);
-  o.ReadSi("density_reference_C", detail::kCelsius, detail::kAboveAbsoluteZeroC, &oil->density_reference_K);
-  o.ReadSi("thermal_expansion_per_K", detail::kSame, detail::kNonNegative, &oil->thermal_expansion_1_K);
-  o.ReadSi("dowson_higginson_a_per_GPa", detail::kPerGiga, detail::kNonNegative, &oil->dh_a_1_Pa);
-  o.ReadSi("dowson_higginson_b_per_GPa", detail::kPerGiga, detail::kNonNegative, &oil->dh_b_1_Pa);
-  o.ReadSi("pressure_viscosity_per_GPa", detail::kPerGiga, detail::kNonNegative,
+  o.ReadSi("density_kg_m3", detail::kSame, kOilDensity, &oil->density_kg_m3);
+  o.ReadSi("density_reference_C", detail::kCelsius, kTemperatureC, &oil->density_reference_K);
+  o.ReadSi("thermal_expansion_per_K", detail::kSame, kThermalExpansion, &oil->thermal_expansion_1_K);
+  o.ReadSi("dowson_higginson_a_per_GPa", detail::kPerGiga, kDowsonHigginson, &oil->dh_a_1_Pa);
+  o.ReadSi("dowson_higginson_b_per_GPa", detail::kPerGiga, kDowsonHigginson, &oil->dh_b_1_Pa);
+  o.ReadSi("pressure_viscosity_per_GPa", detail::kPerGiga, kPressureViscosity,
            &oil->pressure_viscosity_1_Pa);
   o.ReadBool("shear_thinning", &oil->shear_thinning);
-  o.ReadSi("cross_beta", detail::kSame, detail::kNonNegative, &oil->cross_beta_s);
-  o.ReadSi("cross_k", detail::kSame, detail::kPositive, &oil->cross_k);
+  o.ReadSi("cross_beta", detail::kSame, kCrossBeta, &oil->cross_beta_s);
+  o.ReadSi("cross_k", detail::kSame, kCrossK, &oil->cross_k);
   o.ReadSi("second_newtonian_ratio", detail::kSame, detail::kUnitInterval, &oil->second_newtonian_ratio);
 }
 
@@ -405,27 +457,27 @@ void ReadSolver(const Section& s, reynolds::ReynoldsOptions* r, cycle::CycleOpti
     s.Fail(s.Has("cavitation") ? "cavitation" : "method",
            "cavitation = \"jfo\" needs method = \"lcp\" (the SOR baseline solves Swift-Stieber only)");
   s.ReadEnum("inlet", &r->inlet);
-  s.ReadSi("supply_film_um", detail::kMicro, detail::kPositive, &r->supply_film_m);
+  s.ReadSi("supply_film_um", detail::kMicro, kSupplyFilmUm, &r->supply_film_m);
   s.ReadEnum("supply", &r->supply);
   if (r->supply == reynolds::Supply::kLiner && r->inlet != reynolds::Inlet::kStarved)
     s.Fail("supply", "supply = \"liner\" needs inlet = \"starved\" (a flooded inlet has no supply film)");
   if (r->inlet == reynolds::Inlet::kStarved && r->cavitation != reynolds::Cavitation::kJfo)
     s.Fail("inlet", "inlet = \"starved\" needs cavitation = \"jfo\" (a starved inlet is a mass balance)");
-  s.ReadInt("nodes", 5, &r->nodes);
+  s.ReadInt("nodes", 5, 100000, &r->nodes);
   s.ReadEnum("conjunction", &film->dimension);
   const bool two_d = film->dimension == cycle::FilmDimension::k2D;
   s.OnlyWhen("phi_nodes", two_d, "conjunction = \"2d\"", "conjunction = \"1d\"");
   s.OnlyWhen("linear_solver_2d", two_d, "conjunction = \"2d\"", "conjunction = \"1d\"");
-  s.ReadInt("phi_nodes", 8, &film->phi_nodes);
+  s.ReadInt("phi_nodes", 8, 10000, &film->phi_nodes);
   s.ReadEnum("linear_solver_2d", &film->linear_solver);
-  s.ReadSi("cavitation_pressure_kPa", detail::kKilo, detail::kNonNegative, &r->cavitation_pressure_Pa);
-  s.ReadSi("tolerance", detail::kSame, kOpenUnit, &r->tolerance);
-  s.ReadInt("max_iterations", 1, &r->max_iterations);
+  s.ReadSi("cavitation_pressure_kPa", detail::kKilo, kCavitationKPa, &r->cavitation_pressure_Pa);
+  s.ReadSi("tolerance", detail::kSame, kSolverTolerance, &r->tolerance);
+  s.ReadInt("max_iterations", 1, 1000000, &r->max_iterations);
   s.ReadSi("sor_relaxation", detail::kSame, kSorRelaxation, &r->sor_relaxation);
-  s.ReadSi("sor_tolerance", detail::kSame, kOpenUnit, &r->sor_tolerance);
-  s.ReadInt("sor_max_sweeps", 1, &r->sor_max_sweeps);
+  s.ReadSi("sor_tolerance", detail::kSame, kSolverTolerance, &r->sor_tolerance);
+  s.ReadInt("sor_max_sweeps", 1, 100000000, &r->sor_max_sweeps);
 
-  if (s.ReadSi("crank_step_deg", detail::kSame, detail::kPositive, &c->crank_step_deg)) {
+  if (s.ReadSi("crank_step_deg", detail::kSame, kCrankStepDeg, &c->crank_step_deg)) {
     const double steps = kCycleDeg / c->crank_step_deg;
     if (c->crank_step_deg > kCycleDeg || std::abs(steps - std::round(steps)) > 1e-9 * steps)
       s.Fail("crank_step_deg", s.Written("crank_step_deg") + " must divide 720 (720/" +
@@ -440,10 +492,10 @@ void ReadSolver(const Section& s, reynolds::ReynoldsOptions* r, cycle::CycleOpti
     s.Fail("initial_film_um", s.Written("initial_film_um") + " must be in [" +
                                   Pretty(c->min_film_m * 1e6) + ", " +
                                   Pretty(c->max_film_m * 1e6) + "] (the film search range)");
-  s.ReadInt("max_cycles", 1, &c->max_cycles);
-  s.ReadSi("periodic_tolerance_nm", detail::kNano, detail::kPositive, &c->periodic_tolerance_m);
-  s.ReadSi("load_tolerance", detail::kSame, kOpenUnit, &c->load_tolerance);
-  s.ReadInt("max_balance_iterations", 1, &c->max_balance_iterations);
+  s.ReadInt("max_cycles", 1, 1000, &c->max_cycles);
+  s.ReadSi("periodic_tolerance_nm", detail::kNano, kPeriodicToleranceNm, &c->periodic_tolerance_m);
+  s.ReadSi("load_tolerance", detail::kSame, kLoadTolerance, &c->load_tolerance);
+  s.ReadInt("max_balance_iterations", 1, 10000, &c->max_balance_iterations);
 }
 
 }  // namespace

@@ -110,6 +110,7 @@ std::string SummaryJson(const cycle::Problem& problem, const cycle::CycleResult&
   j["oil_exchanged_per_cycle_mg"] = s.oil_exchanged_per_cycle_kg * 1e6;
   j["mean_oil_film_left_um"] = s.mean_oil_film_left_m * 1e6;
   j["wall_time_s"] = s.wall_time_s;
+  j["warnings"] = s.warnings;
   nlohmann::ordered_json strokes;
   for (const auto& st : result.strokes) {
     strokes[st.name] = {{"h_min_um", st.h_min_m * 1e6},

@@ -15,8 +15,8 @@ void ReadRingStructure(const Section& ring, ring::RingStructureSpec* spec) {
   s.ReadInt("out_of_plane_modes", 0, &spec->out_of_plane_modes);
   s.ReadSi("damping_ratio", kSame, Range{0.0, 1.0, false, true}, &spec->damping_ratio);
   s.ReadEnum("integrator", &spec->integrator);
-  s.ReadSi("coupling_tolerance_nm", kNano, kPositive, &spec->coupling_tolerance_m);
-  s.ReadInt("max_coupling_iterations", 1, &spec->max_coupling_iterations);
+  s.ReadSi("coupling_tolerance_nm", kNano, Range{0.0, 1e6, true, false}, &spec->coupling_tolerance_m);
+  s.ReadInt("max_coupling_iterations", 1, 10000, &spec->max_coupling_iterations);
   s.ReadSi("coupling_relaxation", kSame, Range{0.0, 1.0, true, false}, &spec->coupling_relaxation);
   // Rules that involve several keys, with the key they are reported at.
   if (spec->in_plane_modes > spec->elements)

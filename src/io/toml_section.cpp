@@ -1,5 +1,6 @@
 #include "toml_section.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cctype>
@@ -278,6 +279,18 @@ std::optional<std::int64_t> Section::Integer(std::string_view key, std::int64_t 
   return v;
 }
 
+std::optional<std::int64_t> Section::Integer(std::string_view key, std::int64_t min,
+                                             std::int64_t max) const {
+  const toml::node* n = Node(key);
+  if (!n) return std::nullopt;
+  const auto* i = n->as_integer();
+  if (!i) WrongType(key, "an integer");
+  const std::int64_t v = i->get();
+  if (v < min || v > max)
+    Fail(key, Written(key) + " must be in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+  return v;
+}
+
 std::optional<bool> Section::Bool(std::string_view key) const {
   const toml::node* n = Node(key);
   if (!n) return std::nullopt;
@@ -321,7 +334,7 @@ void Section::RequireSi(std::string_view key, Unit unit, const Range& range, dou
 }
 
 void Section::RequireSiArray(std::string_view key, Unit unit, std::size_t min_size,
-                             std::vector<double>* si) const {
+                             std::vector<double>* si, const Range& range) const {
   const toml::node* n = Node(key);
   if (!n) Fail(key, MissingReason());
   const toml::array* a = n->as_array();
@@ -343,12 +356,20 @@ void Section::RequireSiArray(std::string_view key, Unit unit, std::size_t min_si
     else
       throw InputError(doc_.file, line, element, std::string("expected a number, got ") + TypeName(e.type()));
     if (!std::isfinite(v)) throw InputError(doc_.file, line, element, WrittenNode(e) + " must be finite");
+    if (!range.Contains(v)) throw InputError(doc_.file, line, element, WrittenNode(e) + " " + range.Describe());
     si->push_back(ToSi(WrittenNode(e), v, unit));
   }
 }
 
 bool Section::ReadInt(std::string_view key, std::int64_t min, int* out) const {
   const auto v = Integer(key, min);
+  if (!v) return false;
+  *out = static_cast<int>(*v);
+  return true;
+}
+
+bool Section::ReadInt(std::string_view key, std::int64_t min, std::int64_t max, int* out) const {
+  const auto v = Integer(key, min, std::min<std::int64_t>(max, std::numeric_limits<int>::max()));
   if (!v) return false;
   *out = static_cast<int>(*v);
   return true;

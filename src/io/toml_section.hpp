@@ -100,6 +100,8 @@ class Section {
   // Integers are accepted where floating-point numbers are expected.
   std::optional<double> Number(std::string_view key, const Range& range = kAnyValue) const;
   std::optional<std::int64_t> Integer(std::string_view key, std::int64_t min) const;
+  /// An integer in [min, max]; out of range → "N must be in [min, max]".
+  std::optional<std::int64_t> Integer(std::string_view key, std::int64_t min, std::int64_t max) const;
   std::optional<bool> Bool(std::string_view key) const;
   std::optional<std::string> String(std::string_view key) const;
   template <class E>
@@ -121,8 +123,9 @@ class Section {
   /// A required array of at least `min_size` finite numbers, each → SI;
   /// an element's error names it as `section.key[i]` (0-based) at its line.
   void RequireSiArray(std::string_view key, Unit unit, std::size_t min_size,
-                      std::vector<double>* si) const;
+                      std::vector<double>* si, const Range& range = kAnyValue) const;
   bool ReadInt(std::string_view key, std::int64_t min, int* out) const;
+  bool ReadInt(std::string_view key, std::int64_t min, std::int64_t max, int* out) const;
   bool ReadBool(std::string_view key, bool* out) const;
   template <class E>
   bool ReadEnum(std::string_view key, E* out) const {

@@ -69,7 +69,7 @@ TEST(BoreLoader, SolverKeysOf2D) {
   ExpectRejected(kMinimal + "[solver]\nphi_nodes = 36\n", 16,
                  {"bad.toml:16: solver.phi_nodes:", "conjunction = \"2d\""});
   ExpectRejected(kMinimal + "[solver]\nconjunction = \"2d\"\nphi_nodes = 4\n", 17,
-                 {"solver.phi_nodes:", ">= 8"});
+                 {"solver.phi_nodes:", "4 must be in [8, 10000]"});
   ExpectRejected(kMinimal + "[solver]\nconjunction = \"3d\"\n", 16,
                  {"solver.conjunction: unknown value \"3d\"", "\"1d\", \"2d\""});
   ExpectRejected(Replace(kMinimal, "tangential_tension_N = 12\n", "tangential_tension_N = 12\ngap_width_mm = -1\n"),

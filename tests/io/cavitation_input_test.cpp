@@ -52,7 +52,7 @@ TEST(CavitationInput, StarvedInletKeys) {
 
 TEST(CavitationInput, BadStarvedInletInput) {
   ExpectRejected(kMinimal + "[solver]\ncavitation = \"jfo\"\ninlet = \"starved\"\nsupply_film_um = -0.5\n", 18,
-                 {"bad.toml:18: solver.supply_film_um: -0.5 must be > 0"});
+                 {"bad.toml:18: solver.supply_film_um: -0.5 must be in (0, 1000]"});
   ExpectRejected(kMinimal + "[solver]\ninlet = \"starved\"\n", 16,
                  {"bad.toml:16: solver.inlet: inlet = \"starved\" needs cavitation = \"jfo\""});
   ExpectRejected(kMinimal + "[solver]\ninlet = \"dry\"\n", 16,

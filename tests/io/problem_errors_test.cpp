@@ -88,12 +88,12 @@ TEST(ProblemErrors, KeyOfAnotherModel) {
 
 TEST(ProblemErrors, NegativeFaceWidth) {
   ExpectRejected(Replace(kMinimal, "face_width_mm = 1.2", "face_width_mm = -1.2"), 8,
-                 {"bad.toml:8: ring.face_width_mm: -1.2 must be > 0"});
+                 {"bad.toml:8: ring.face_width_mm: -1.2 must be in [0.05, 50]"});
 }
 
 TEST(ProblemErrors, NegativeCrownHeight) {
   ExpectRejected(Replace(kMinimal, "crown_height_um = 10", "crown_height_um = -10"), 11,
-                 {"bad.toml:11: ring.profile.crown_height_um: -10 must be >= 0"});
+                 {"bad.toml:11: ring.profile.crown_height_um: -10 must be in [0, 1000]"});
 }
 
 TEST(ProblemErrors, PoissonRatioAtOneHalf) {
@@ -155,10 +155,10 @@ TEST(ProblemErrors, CrossFieldRules) {
 
 TEST(ProblemErrors, OtherRanges) {
   ExpectRejected(kMinimal + "[solver]\nsor_relaxation = 2\n", 16, {"solver.sor_relaxation: 2 must be in (0, 2)"});
-  ExpectRejected(kMinimal + "[solver]\nnodes = 3\n", 16, {"solver.nodes: 3 must be >= 5"});
+  ExpectRejected(kMinimal + "[solver]\nnodes = 3\n", 16, {"solver.nodes: 3 must be in [5, 100000]"});
   ExpectRejected(kMinimal + "[below_ring]\nfraction = 1.2\n", 16, {"below_ring.fraction: 1.2 must be in [0, 1]"});
   ExpectRejected(kMinimal + "[liner]\ntemperature_tdc_C = -300\n", 16,
-                 {"liner.temperature_tdc_C: -300 must be > -273.15"});
+                 {"liner.temperature_tdc_C: -300 must be in [-40, 350]"});
   ExpectRejected(kMinimal + "[cylinder_pressure]\ncombustion_start_deg = 600\n", 16,
                  {"cylinder_pressure.combustion_start_deg: 600 must be in [180, 540)"});
   ExpectRejected(Replace(kMinimal, "speed_rpm = 1500", "speed_rpm = nan"), 6, {"engine.speed_rpm: nan must be finite"});

@@ -94,6 +94,9 @@ struct CycleSummary {
   double max_complementarity_violation = 0.0;
   long total_reynolds_solves = 0;
   double wall_time_s = 0.0;
+  /// Physically implausible features of a finite result (cycle/plausibility.hpp);
+  /// warnings, not errors: the CLI prints them on stderr and summary.json lists them.
+  std::vector<std::string> warnings;
 };
 
 /// 2D film around the circumference (empty in 1D), for maps over (θ, φ).
