@@ -98,7 +98,11 @@ ConjunctionLoads SolveConjunctionLoads(const ConjunctionModel& model, const Conj
     // SPEC §8 starved inlet: the liner's layer h_s moves at U, the gap's
     // Couette flux is (U/2) θ h, so the oil enters with θ = 2 h_s / h.
     double inlet_fraction = 1.0;
-    if (c.supply_film_m > 0.0) {
+    // At a dead centre (U = 0) nothing is entrained: there is no inlet to
+    // starve, and pinning the leading edge's cavity at a gas pressure above
+    // p_cav (boost, blow-by) leaves JFO no consistent set (robustness sweep,
+    // docs/reliability.md). The film there is the squeeze film, flooded.
+    if (c.supply_film_m > 0.0 && std::abs(c.sliding_m_s) > kDeadCentreSpeed_m_s) {
       const int in_face = c.sliding_m_s < 0.0 ? n - 2 : 0;
       inlet_fraction = std::min(1.0, 2.0 * c.supply_film_m / ws.h_face_m[in_face]);
     }

@@ -68,7 +68,8 @@ bool Jfo(const ConjunctionModel& model) {
 /// at each column's inlet face (as 1D). Empty when flooded.
 void InletFractions(const ConjunctionModel& model, const ConjunctionCondition& c, ConjunctionWorkspace& ws) {
   ws.inlet_fraction.clear();
-  if (!(c.supply_film_m > 0.0)) return;
+  // U = 0: nothing entrained, no inlet to starve (as the 1D slice, conjunction.cpp).
+  if (!(c.supply_film_m > 0.0) || std::abs(c.sliding_m_s) <= kDeadCentreSpeed_m_s) return;
   const auto& g = model.grid2d();
   const int nx = g.nx();
   const int in_face = c.sliding_m_s < 0.0 ? nx - 2 : 0;

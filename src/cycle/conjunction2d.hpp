@@ -6,6 +6,11 @@
 
 namespace ringsim::cycle {
 
+/// Sliding speeds at or below this are a dead centre (U = 0 up to the
+/// roundoff of sin θ at θ = 360°): nothing is entrained, so a starved inlet
+/// acts as flooded there (robustness sweep, docs/reliability.md) [m/s].
+inline constexpr double kDeadCentreSpeed_m_s = 1e-9;
+
 /// The film h(x, φ) = h_m + s(x) + Δ(φ_j) solved by the 2D Reynolds solver;
 /// loads are means per unit circumferential length over the ring's columns.
 ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const ConjunctionCondition& c,

@@ -61,6 +61,42 @@ bool SolveCombined(const ConjunctionModel& model, const ConjunctionCondition& c,
   return true;
 }
 
+/// Forgets every warm start of the film solvers (pressures, θ, cavitated
+/// sets): the next solve starts cold, from the Swift–Stieber solution.
+void ForgetWarmStarts(ConjunctionWorkspace& ws) {
+  ws.reynolds.warm = false;
+  ws.jfo.warm = false;
+  ws.reynolds2d.warm = false;
+  ws.jfo2d.warm = false;
+  ws.last_h_min_m = 0.0;  // no dp/dh_m prediction from the failed state
+}
+
+enum class FilmSolve { kOk, kNonFinite, kNotConverged };
+
+/// The film solve at h with the guards of issue 9: a warm start far from
+/// the solution (a flow reversal, a jump of the bracket) can cycle the
+/// active set, so before reporting a failure the same h_m is solved again
+/// from a cold start. kNonFinite: the pressures overflowed (NaN or infinite
+/// loads or residual), which the piezoviscous laws do when the film is far
+/// too thin for the load; the caller then moves up the bracket.
+FilmSolve SolveLoadsGuarded(const ConjunctionModel& model, const ConjunctionCondition& c, double h,
+                            ConjunctionWorkspace& ws, BalanceSummary& s) {
+  auto outcome = [](const ConjunctionLoads& l) {
+    if (!std::isfinite(l.film_N_per_m) || !std::isfinite(l.asperity_N_per_m) ||
+        !std::isfinite(l.reynolds.change))
+      return FilmSolve::kNonFinite;
+    return l.reynolds.converged ? FilmSolve::kOk : FilmSolve::kNotConverged;
+  };
+  s.loads = SolveConjunctionLoads(model, c, h, /*want_slope=*/true, ws);
+  s.reynolds_solves += s.loads.solves;
+  if (outcome(s.loads) == FilmSolve::kOk) return FilmSolve::kOk;
+  ForgetWarmStarts(ws);
+  ++s.fallbacks;
+  s.loads = SolveConjunctionLoads(model, c, h, /*want_slope=*/true, ws);
+  s.reynolds_solves += s.loads.solves;
+  return outcome(s.loads);
+}
+
 }  // namespace
 
 BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const ConjunctionCondition& c,
@@ -74,15 +110,24 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
   double lo = opt.min_film_m, hi = opt.max_film_m;
   double h = std::clamp(h_guess_m, lo, hi);
   for (int it = 1; it <= opt.max_balance_iterations; ++it) {
-    s.loads = SolveConjunctionLoads(model, c, h, /*want_slope=*/true, ws);
-    s.reynolds_solves += s.loads.solves;
+    const FilmSolve solved = SolveLoadsGuarded(model, c, h, ws, s);
     s.iterations = it;
     s.h_min_m = h;
-    if (!s.loads.reynolds.converged) {
+    if (solved == FilmSolve::kNonFinite) {
+      // Finite pressures were not found at this h_m even from a cold start:
+      // the film is too thin for the rheology (exp(αp) overflows long before
+      // the load balances). Treat it as "too thin", move up the bracket.
+      lo = h;
+      s.relative_residual = INFINITY;
+      if (hi / lo < 1.0 + 1e-14) break;
+      h = std::sqrt(lo * hi);
+      continue;
+    }
+    if (solved == FilmSolve::kNotConverged) {
       std::ostringstream os;
       os << "Reynolds solver did not converge at h_m = " << h << " m after "
          << s.loads.reynolds.iterations << " iterations (relative change " << s.loads.reynolds.change
-         << ")";
+         << "; also from a cold start), radial balance iteration " << it;
       s.message = os.str();
       return s;
     }

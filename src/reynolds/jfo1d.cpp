@@ -279,6 +279,7 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
     s.iterations = it;
     s.active_nodes = active;
     s.change = r_max;
+    if (!std::isfinite(r_max)) break;  // diverged (issue 9), as the 2D solvers
     if (it > 0 && switches == 0 && r_max <= tol) {
       s.converged = true;
       break;

@@ -257,6 +257,15 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
     const double scale0 = std::max({std::abs(in.p_combustion_Pa - in.p_crankcase_Pa),
                                     1e-2 * std::max({p_cav, in.p_combustion_Pa, in.p_crankcase_Pa}), 1.0});
     const ResidualTest test = TestResidual(ws, n, p_cav, scale0, std::max(opt.tolerance, 1e-11));
+    // Divergence check (issue 9): a NaN or infinity in p or F never turns
+    // back into a solution; stop now and report it, instead of iterating to
+    // the cap on NaN (the radial balance then takes the film as too thin).
+    if (!test.finite) {
+      s.change = INFINITY;
+      s.iterations = it;
+      s.converged = false;
+      return s;
+    }
     const int active = test.active;
     const double scale = test.scale;
     // Eq. 20 for the report: the last step against the new pressures.
@@ -360,6 +369,7 @@ Reynolds1DSummary SolveSor(const Grid1D& g, const lubricant::Lubricant& oil,
     }
     s.change = RelativeChange(ws.p_Pa, ws.p_prev, p_cav);
     s.iterations = sweep + 1;
+    if (!std::isfinite(s.change)) break;  // diverged (issue 9): not converged, reported as such
     if (s.change <= opt.sor_tolerance) {
       s.converged = true;
       break;

@@ -14,6 +14,7 @@ struct BalanceSummary {
   double relative_residual = 0.0;  ///< |W_h + W_a − W_applied| / W_applied
   int iterations = 0;              ///< Newton/bisection iterations
   int reynolds_solves = 0;         ///< conjunction solves spent
+  int fallbacks = 0;               ///< film solves repeated from a cold start (issue 9 guard)
   ConjunctionLoads loads;          ///< loads at the returned h_m
   std::string message;             ///< why it stopped, when not converged
 };
