@@ -108,7 +108,7 @@ TEST(UqSection, BadSections) {
   // Centred where the model refuses to run: a file error, not failed samples.
   ExpectError("[[uq.input]]\npath = \"ring.tangential_tension_N\"\ndistribution = \"normal\"\nmean = -3\nstd = 1\n",
               "u.toml:15: uq: the problem does not build with every input at its mean: ring.tangential_tension_N: "
-              "-3 must be >= 0");
+              "-3 must be in [0, 50000]");
   ExpectError("from_calibration = \"nowhere/calibration.json\"\n",
               "u.toml:16: uq.from_calibration: nowhere/calibration.json: cannot read the calibration result");
 }

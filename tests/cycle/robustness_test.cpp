@@ -1,0 +1,128 @@
+// Issue 9, parts 3 and 4: the finite-result check, the plausibility
+// warnings, the robustness sweep's findings (each one a problem that used to
+// fail and now runs) and the floating-point traps.
+#include <gtest/gtest.h>
+
+#include <cfenv>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "ringsim/common/fp_exceptions.hpp"
+#include "ringsim/common/input_error.hpp"
+#include "ringsim/cycle/plausibility.hpp"
+#include "ringsim/cycle/simulator.hpp"
+#include "ringsim/io/problem_loader.hpp"
+
+namespace ringsim::cycle {
+namespace {
+
+const std::string kData = std::string(RINGSIM_TEST_DATA_DIR) + "/robustness/";
+
+CycleResult TwoRows() {
+  CycleResult r;
+  r.steps.resize(2);
+  for (int k = 0; k < 2; ++k) {
+    r.steps[k].crank_deg = 2.0 * k;
+    r.steps[k].h_min_m = 1e-6;
+    r.steps[k].lambda = 2.0;
+    r.steps[k].applied_load_N = 100.0;
+    r.steps[k].hydrodynamic_load_N = 100.0;
+  }
+  for (auto& s : r.strokes) s.name = "intake";
+  return r;
+}
+
+// Every row: finite, h_m > 0, film + asperity load = applied within the tolerance.
+void ExpectBalanced(const Problem& p, const CycleResult& r) {
+  ASSERT_FALSE(r.steps.empty());
+  for (const auto& row : r.steps) {
+    ASSERT_TRUE(std::isfinite(row.friction_N) && std::isfinite(row.h_min_m)) << row.crank_deg;
+    EXPECT_GT(row.h_min_m, 0.0);
+    EXPECT_LE(std::abs(row.hydrodynamic_load_N + row.asperity_load_N - row.applied_load_N) / row.applied_load_N,
+              10.0 * p.cycle.load_tolerance)
+        << "crank " << row.crank_deg;
+  }
+}
+
+TEST(FiniteResult, NaNNamesTheCrankAngleAndTheQuantity) {
+  CycleResult r = TwoRows();
+  r.steps[1].friction_N = NAN;
+  try {
+    CheckFiniteResult(r);
+    ADD_FAILURE() << "expected a SolverError";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("crank angle 2 deg: friction_N is nan"), std::string::npos) << e.what();
+  }
+  r = TwoRows();
+  r.summary.fmep_Pa = INFINITY;
+  try {
+    CheckFiniteResult(r);
+    ADD_FAILURE() << "expected a SolverError";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("cycle summary: fmep_Pa is inf"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(CheckFiniteResult(TwoRows()));
+}
+
+TEST(Plausibility, WarnsOnAbsurdFrictionThinFilmAndEhlPressure) {
+  Problem p;
+  CycleResult r = TwoRows();
+  EXPECT_TRUE(PlausibilityWarnings(p, r).empty());
+  r.summary.fmep_Pa = 1.1e7;  // 110 bar: the 77 kW of an 89 mm ring at 1500 rpm
+  r.summary.cycle_mean_power_W = 77e3;
+  for (auto& row : r.steps) row.lambda = 0.4;
+  r.steps[0].p_max_Pa = 2e9;
+  const auto w = PlausibilityWarnings(p, r);
+  ASSERT_EQ(w.size(), 3u);
+  EXPECT_NE(w[0].find("implausible friction: ring FMEP 110 bar (cycle mean power 7.7e+04 W) exceeds 1 bar"),
+            std::string::npos) << w[0];
+  EXPECT_NE(w[1].find("lambda = h_m/sigma < 1) over 100 % of the cycle"), std::string::npos) << w[1];
+  EXPECT_NE(w[2].find("film pressure 2000 MPa at crank angle 0 deg exceeds 1000 MPa"), std::string::npos) << w[2];
+  p.contact.enabled = false;  // smooth surfaces: Λ is not defined
+  EXPECT_EQ(PlausibilityWarnings(p, r).size(), 2u);
+}
+
+TEST(Plausibility, ShippedSeedEngineRunsWithoutWarnings) {
+  Problem p = io::LoadProblem(std::string(RINGSIM_PROBLEMS_DIR) + "/seed_engine_1500rpm.toml");
+  p.reynolds.nodes = 60;
+  p.cycle.crank_step_deg = 2.0;
+  const CycleResult r = SimulateCycle(p);
+  EXPECT_TRUE(r.summary.warnings.empty()) << r.summary.warnings.front();
+}
+
+// Robustness sweep findings (docs/reliability.md, "Findings"): each failed
+// before its fix and must now end with a finite, balanced cycle.
+TEST(RobustnessFindings, ShearThinningAtTheFirstStepDoesNotIterateOnNaN) {
+  const Problem p = io::LoadProblem(kData + "shear_thinning_dead_centre.toml");
+  ExpectBalanced(p, SimulateCycle(p));
+}
+
+TEST(RobustnessFindings, StarvedInletWithBoostAtADeadCentre) {
+  const Problem p = io::LoadProblem(kData + "starved_boost_dead_centre.toml");
+  ExpectBalanced(p, SimulateCycle(p));
+}
+
+TEST(FloatingPointTraps, DefaultFollowsTheBuildType) {
+#ifdef NDEBUG
+  EXPECT_FALSE(FloatingPointExceptionsByDefault());
+#else
+  EXPECT_TRUE(FloatingPointExceptionsByDefault());
+#endif
+}
+
+TEST(FloatingPointTrapsDeathTest, InvalidOperationStopsTheProgram) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_DEATH(
+      {
+        setenv("RINGSIM_FP_EXCEPTIONS", "1", 1);
+        if (!EnableFloatingPointExceptions()) std::abort();  // no traps here: die anyway
+        volatile double zero = 0.0;
+        volatile double nan = zero / zero;  // FE_INVALID
+        std::printf("%g\n", nan);
+      },
+      "");
+}
+
+}  // namespace
+}  // namespace ringsim::cycle
