@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
+
+#include "ringsim/common/input_error.hpp"
 
 #include "reynolds_input.hpp"
 #include "ringsim/reynolds/film_balance.hpp"
@@ -71,30 +74,37 @@ void ForgetWarmStarts(ConjunctionWorkspace& ws) {
   ws.last_h_min_m = 0.0;  // no dp/dh_m prediction from the failed state
 }
 
-enum class FilmSolve { kOk, kNonFinite, kNotConverged };
+enum class FilmSolve { kOk, kNonFinite, kNotConverged, kThrew };
 
 /// The film solve at h with the guards of issue 9: a warm start far from
 /// the solution (a flow reversal, a jump of the bracket) can cycle the
-/// active set, so before reporting a failure the same h_m is solved again
-/// from a cold start. kNonFinite: the pressures overflowed (NaN or infinite
-/// loads or residual), which the piezoviscous laws do when the film is far
-/// too thin for the load; the caller then moves up the bracket.
+/// active set or leave a singular step, so before reporting a failure the
+/// same h_m is solved again from a cold start. kNonFinite: the pressures
+/// overflowed (NaN or infinite loads or residual), which the piezoviscous
+/// laws do when the film is far too thin for the load; the caller then
+/// moves up the bracket. kThrew: the film solver threw a SolverError (a
+/// singular factorisation), its text in *error.
 FilmSolve SolveLoadsGuarded(const ConjunctionModel& model, const ConjunctionCondition& c, double h,
-                            ConjunctionWorkspace& ws, BalanceSummary& s) {
-  auto outcome = [](const ConjunctionLoads& l) {
+                            ConjunctionWorkspace& ws, BalanceSummary& s, std::string* error) {
+  auto attempt = [&]() {
+    try {
+      s.loads = SolveConjunctionLoads(model, c, h, /*want_slope=*/true, ws);
+    } catch (const SolverError& e) {
+      s.loads = ConjunctionLoads{};
+      *error = e.what();
+      return FilmSolve::kThrew;
+    }
+    s.reynolds_solves += s.loads.solves;
+    const ConjunctionLoads& l = s.loads;
     if (!std::isfinite(l.film_N_per_m) || !std::isfinite(l.asperity_N_per_m) ||
         !std::isfinite(l.reynolds.change))
       return FilmSolve::kNonFinite;
     return l.reynolds.converged ? FilmSolve::kOk : FilmSolve::kNotConverged;
   };
-  s.loads = SolveConjunctionLoads(model, c, h, /*want_slope=*/true, ws);
-  s.reynolds_solves += s.loads.solves;
-  if (outcome(s.loads) == FilmSolve::kOk) return FilmSolve::kOk;
+  if (attempt() == FilmSolve::kOk) return FilmSolve::kOk;
   ForgetWarmStarts(ws);
   ++s.fallbacks;
-  s.loads = SolveConjunctionLoads(model, c, h, /*want_slope=*/true, ws);
-  s.reynolds_solves += s.loads.solves;
-  return outcome(s.loads);
+  return attempt();
 }
 
 }  // namespace
@@ -109,8 +119,12 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
   // means the film is too thin. The bracket [lo, hi] always holds the root.
   double lo = opt.min_film_m, hi = opt.max_film_m;
   double h = std::clamp(h_guess_m, lo, hi);
+  constexpr int kMaxHalvings = 4;
+  int halvings = 0;
+  double h_ok = 0.0;  // the last h_m whose film solve converged (0: none yet)
   for (int it = 1; it <= opt.max_balance_iterations; ++it) {
-    const FilmSolve solved = SolveLoadsGuarded(model, c, h, ws, s);
+    std::string error;
+    const FilmSolve solved = SolveLoadsGuarded(model, c, h, ws, s, &error);
     s.iterations = it;
     s.h_min_m = h;
     if (solved == FilmSolve::kNonFinite) {
@@ -123,6 +137,24 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
       h = std::sqrt(lo * hi);
       continue;
     }
+    if ((solved == FilmSolve::kThrew || solved == FilmSolve::kNotConverged) && h_ok > 0.0 &&
+        halvings < kMaxHalvings && std::abs(std::log(h / h_ok)) > 1e-3) {
+      // Step halving: the step from the last h_m whose film solved led to
+      // one where it does not (a front that cycles, a singular step); go
+      // back half the way (in ln h_m) and iterate on from there.
+      ++halvings;
+      ++s.fallbacks;
+      h = std::sqrt(h * h_ok);
+      continue;
+    }
+    if (solved == FilmSolve::kThrew) {
+      std::ostringstream os;
+      os << "film solver failed at h_m = " << h << " m (also from a cold start): " << error
+         << "; radial balance iteration " << it << ", relative load residual of the last solve "
+         << s.relative_residual;
+      s.message = os.str();
+      return s;
+    }
     if (solved == FilmSolve::kNotConverged) {
       std::ostringstream os;
       os << "Reynolds solver did not converge at h_m = " << h << " m after "
@@ -131,6 +163,7 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
       s.message = os.str();
       return s;
     }
+    h_ok = h;
     const double residual = s.loads.film_N_per_m + s.loads.asperity_N_per_m - applied_N_per_m;
     s.relative_residual = std::abs(residual) / applied_N_per_m;
     if (s.relative_residual <= opt.load_tolerance) {

@@ -216,6 +216,14 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       }
       BalanceSummary bal;
       CouplingSummary coupled;
+      // Every solver error names the crank angle (issue 9): one thrown from
+      // deep inside a solve (a singular factorisation) gets it here.
+      auto where = [&] {
+        std::ostringstream os;
+        os << "crank angle " << theta_deg << " deg (cycle " << cycle << "): ";
+        return os.str();
+      };
+      try {
       if (elastic) {
         coupled = elastic->Step(c, applied, guess, ws);
         c.column_offset_m = elastic->offsets();  // the outputs see the accepted film
@@ -228,6 +236,9 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       } else {
         bal = SolveRadialBalance(model, c, applied, guess, ws);
         solves += bal.reynolds_solves;
+      }
+      } catch (const SolverError& e) {
+        throw SolverError(where() + e.what());
       }
       ++step_count;
       if (!bal.converged) {
@@ -247,7 +258,12 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       if (cycle > max_cycles) break;  // the extra cycle only measures periodicity
       if (k == 0 && cycle > 1) content_start = rows[steps - 1].oil_content_kg;
 
-      const ConjunctionOutputs out = EvaluateConjunctionOutputs(model, c, ws);
+      ConjunctionOutputs out;
+      try {
+        out = EvaluateConjunctionOutputs(model, c, ws);
+      } catch (const SolverError& e) {
+        throw SolverError(where() + "outputs of the balanced film: " + e.what());
+      }
       if (track_liner) liner.Deposit(z_before - lead, z - lead, out.oil_film_left_m);
       CrankStepResult& row = rows[k];
       row.crank_deg = theta_deg;
