@@ -6,6 +6,12 @@
 
 namespace ringsim::reynolds::detail {
 
+/// Divergence bound of the 1D Newton iterations (issue 9): a film pressure
+/// above 10 GPa is ten times the highest elastohydrodynamic pressures, and
+/// a few times below where the piezoviscous laws overflow (exp(αp) at
+/// α = 20/GPa overflows near 35 GPa); an iterate past it is diverging [Pa].
+inline constexpr double kDivergedPressure_Pa = 1e10;
+
 /// True when ρ or η depends on pressure (the Newton Jacobian differs from A).
 bool PressureDependent(const lubricant::Lubricant& oil);
 

@@ -279,7 +279,13 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
     s.iterations = it;
     s.active_nodes = active;
     s.change = r_max;
-    if (!std::isfinite(r_max)) break;  // diverged (issue 9), as the 2D solvers
+    // Diverged (issue 9): a NaN, or pressures on their way to an overflow.
+    const double p_max = std::abs(*std::max_element(ws.p_Pa.begin(), ws.p_Pa.end(),
+                                                    [](double a, double b) { return std::abs(a) < std::abs(b); }));
+    if (!std::isfinite(r_max) || !(p_max <= detail::kDivergedPressure_Pa)) {
+      s.change = INFINITY;
+      break;
+    }
     if (it > 0 && switches == 0 && r_max <= tol) {
       s.converged = true;
       break;

@@ -53,16 +53,19 @@ ResidualTest TestResidual(Reynolds1DWorkspace& ws, int n, double p_cav, double s
   ResidualTest t;
   t.scale = scale0;
   double probe = 0.0;  // stays 0 unless a NaN or infinity passes through
+  double p_max = 0.0;  // largest absolute pressure [Pa]
   for (int i = 1; i + 1 < n; ++i) {
     const double gap = ws.p_Pa[i] - p_cav;
     const double F = ws.residual[i];
     probe += 0.0 * gap + 0.0 * F;
+    p_max = std::max(p_max, std::abs(ws.p_Pa[i]));
     t.scale = std::max(t.scale, std::abs(gap));
     t.gap_sum += std::abs(gap);
     ws.cavitated[i] = F > ws.a_diag[i] * gap ? 1 : 0;
     t.active += ws.cavitated[i];
   }
-  t.finite = probe == 0.0;
+  // Not finite, or diverging towards an overflow (detail::kDivergedPressure_Pa).
+  t.finite = probe == 0.0 && p_max <= detail::kDivergedPressure_Pa;
   if (!t.finite) return t;
   const double limit = tolerance * t.scale;
   t.within = true;
