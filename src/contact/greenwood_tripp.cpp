@@ -147,13 +147,14 @@ double GtF0(double lambda) {
 // F_1 = φ(λ) − λ F_0 and F_2 = F_0 − λ F_1 = ½(1+λ²)erfc(λ/√2) − λφ(λ)
 // (integration by parts: F_{n+1} = n F_{n−1} − λ F_n).
 double GtF1(double lambda) {
-  if (!(lambda <= kClosedFormMax)) return FromTable(kOne, lambda);  // also NaN
+  // NaN first, without an ordered comparison (FE_INVALID traps in debug builds).
+  if (std::isnan(lambda) || lambda > kClosedFormMax) return FromTable(kOne, lambda);
   lambda = std::max(lambda, kMostNegative);
   return Phi(lambda) - lambda * GtF0(lambda);  // both terms > 0 for λ ≤ 0
 }
 
 double GtF2(double lambda) {
-  if (!(lambda <= kClosedFormMax)) return FromTable(kTwo, lambda);
+  if (std::isnan(lambda) || lambda > kClosedFormMax) return FromTable(kTwo, lambda);
   lambda = std::max(lambda, kMostNegative);
   return (1.0 + lambda * lambda) * GtF0(lambda) - lambda * Phi(lambda);
 }

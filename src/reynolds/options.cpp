@@ -7,7 +7,7 @@
 namespace ringsim::reynolds {
 bool ReynoldsOptions::IsValid(std::string* why) const {
   if (nodes < 5) return validation::RejectField(why, "nodes", nodes, "must be at least 5");
-  if (!(cavitation_pressure_Pa >= 0.0) || !std::isfinite(cavitation_pressure_Pa))
+  if (!std::isfinite(cavitation_pressure_Pa) || !(cavitation_pressure_Pa >= 0.0))
     return validation::RejectField(why, "cavitation_pressure_Pa", cavitation_pressure_Pa, "must be finite and >= 0");
   if (!(tolerance > 0.0) || tolerance >= 1.0) return validation::RejectField(why, "tolerance", tolerance, "must be in (0, 1)");
   if (max_iterations < 1) return validation::RejectField(why, "max_iterations", max_iterations, "must be at least 1");
@@ -18,7 +18,7 @@ bool ReynoldsOptions::IsValid(std::string* why) const {
   if (cavitation == Cavitation::kJfo && method != Method::kLcp)
     return validation::Reject(why, "cavitation = \"jfo\": needs method = \"lcp\" (the SOR baseline "
                                    "solves Swift-Stieber only)");
-  if (!(supply_film_m > 0.0) || !std::isfinite(supply_film_m))
+  if (!std::isfinite(supply_film_m) || !(supply_film_m > 0.0))
     return validation::RejectField(why, "supply_film_m", supply_film_m, "must be finite and > 0");
   if (inlet == Inlet::kStarved && cavitation != Cavitation::kJfo)
     return validation::Reject(why, "inlet = \"starved\": needs cavitation = \"jfo\" (a starved inlet is a "

@@ -616,7 +616,7 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
     dW0 *= dx;
     slope = dWdh * dx + dw_a;
     have_sensitivity = true;
-    if (!(slope < 0.0) || !std::isfinite(slope)) break;  // not a decreasing load: fall back
+    if (!std::isfinite(slope) || !(slope < 0.0)) break;  // not a decreasing load: fall back
     // δh with the step limited to a factor of 4 in h_m (as the separate
     // iteration) and to the bounds.
     double h_next = h - (residual + dW0) / slope;

@@ -55,16 +55,16 @@ void CheckInput2D(const Grid2D& g, const Reynolds2DOptions& opt, const Reynolds2
                      "x-face film needs (nx−1)·n_phi = " + std::to_string((g.nx() - 1) * g.nphi()) +
                          " values, got " + std::to_string(in.h_xface_m.size()));
   for (double h : in.h_node_m)
-    if (!(h > 0.0) || !std::isfinite(h))
+    if (!std::isfinite(h) || !(h > 0.0))
       throw InputError("", 0, "reynolds2d.film", "film thickness must be positive and finite");
-  if (!(in.dt_s >= 0.0) || !std::isfinite(in.dt_s))
+  if (!std::isfinite(in.dt_s) || !(in.dt_s >= 0.0))
     throw InputError("", 0, "reynolds2d.input", "time step must be finite and ≥ 0");
   if (in.dt_s > 0.0 && static_cast<int>(in.rho_h_old_kg_m2.size()) != g.size())
     throw InputError("", 0, "reynolds2d.input",
                      "squeeze needs nx·n_phi = " + std::to_string(g.size()) + " previous ρh values, got " +
                          std::to_string(in.rho_h_old_kg_m2.size()));
   for (double h : in.h_xface_m)
-    if (!(h > 0.0) || !std::isfinite(h))
+    if (!std::isfinite(h) || !(h > 0.0))
       throw InputError("", 0, "reynolds2d.film", "x-face film thickness must be positive and finite");
   for (double v : {in.entrainment_m_s, in.sliding_m_s, in.p_combustion_Pa, in.p_crankcase_Pa})
     if (!std::isfinite(v)) throw InputError("", 0, "reynolds2d.input", "speeds and pressures must be finite");

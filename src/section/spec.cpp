@@ -19,7 +19,7 @@ bool Fail(std::string* why, const std::string& text) {
 }  // namespace
 
 bool Material::IsValid(std::string* why) const {
-  if (!(youngs_modulus_Pa > 0.0) || !std::isfinite(youngs_modulus_Pa))
+  if (!std::isfinite(youngs_modulus_Pa) || !(youngs_modulus_Pa > 0.0))
     return Fail(why, name + ".youngs_modulus_Pa: " + Num(youngs_modulus_Pa) + " must be > 0");
   if (!(poisson_ratio >= 0.0 && poisson_ratio < 0.5))
     return Fail(why, name + ".poisson_ratio: " + Num(poisson_ratio) +
