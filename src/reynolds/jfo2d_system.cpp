@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "line_krylov2d.hpp"
 #include "ringsim/common/input_error.hpp"
@@ -190,6 +191,16 @@ void SolveJfoStep(const Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, const Reyn
     const double c[4] = {J.op_w[r], J.op_e[r], J.op_s[r], J.op_n[r]};
     for (int k = 0; k < 4; ++k)
       if (pos[k] >= 0) v[pos[k]] = c[k];
+  }
+  // A column of zeros (a θ unknown no flux reaches) is singular: say so
+  // before SparseLU divides by its zero pivot (issue 9: a 1/0 under the
+  // debug build's traps, and the same SolverError the LU would give).
+  for (int col = 0; col < J.matrix.outerSize(); ++col) {
+    bool any = false;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(J.matrix, col); it && !any; ++it) any = it.value() != 0.0;
+    if (!any)
+      throw SolverError("SolveJfo2D: sparse LU factorisation failed: the matrix is singular (column " +
+                        std::to_string(col) + " is zero)");
   }
   if (!J.lu_analyzed) J.lu.analyzePattern(J.matrix), J.lu_analyzed = true;
   J.lu.factorize(J.matrix);

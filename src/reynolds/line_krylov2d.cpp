@@ -23,8 +23,10 @@ void Apply(const LineOperator2D& op, const VectorXd& x, VectorXd& y) {
   }
 }
 
-/// Thomas factors of the x-line blocks.
-void FactorLines(const LineOperator2D& op, LineKrylovScratch& k) {
+/// Thomas factors of the x-line blocks; false on a zero pivot (a singular
+/// line, e.g. a θ unknown without coefficients), left to the direct solve
+/// rather than divided by (issue 9: no 1/0 under the debug build's traps).
+bool FactorLines(const LineOperator2D& op, LineKrylovScratch& k) {
   const int nu = op.size;
   k.lower.resize(nu);
   k.inv.resize(nu);
@@ -32,10 +34,12 @@ void FactorLines(const LineOperator2D& op, LineKrylovScratch& k) {
   for (int r = 0; r < nu; ++r) {
     const double lo = op.nb_w[r] >= 0 ? op.w[r] : 0.0, up = op.nb_e[r] >= 0 ? op.e[r] : 0.0;
     const double den = op.nb_w[r] >= 0 ? op.c[r] - lo * k.cp[r - 1] : op.c[r];  // x-lines are contiguous in r
+    if (den == 0.0 || !std::isfinite(den)) return false;
     k.lower[r] = lo;
     k.inv[r] = 1.0 / den;
     k.cp[r] = up * k.inv[r];
   }
+  return true;
 }
 
 /// z = P⁻¹ b, P the x-line block-diagonal part.
@@ -51,7 +55,10 @@ void Precondition(const LineOperator2D& op, const LineKrylovScratch& k, const Ve
 bool SolveLineBicgstab(const LineOperator2D& op, const VectorXd& rhs, VectorXd& x, LineKrylovScratch& k,
                        double rel_tol, int max_iterations, int* iterations) {
   const int nu = op.size;
-  FactorLines(op, k);
+  if (!FactorLines(op, k)) {
+    *iterations = 0;
+    return false;  // the caller falls back to the direct solve
+  }
   x.setZero(nu);
   k.r = rhs;
   k.rhat = rhs;

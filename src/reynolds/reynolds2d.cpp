@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "assembly.hpp"
 #include "assembly2d.hpp"
 #include "line_krylov2d.hpp"
 #include "ringsim/common/input_error.hpp"
@@ -74,6 +75,18 @@ void CheckInput2D(const Grid2D& g, const Reynolds2DOptions& opt, const Reynolds2
 }  // namespace detail
 
 namespace {
+
+/// Largest |p| [Pa]; ∞ when a NaN is present (quiet comparisons: no FP trap).
+template <class V>
+double MaxAbsPressure(const V& p) {
+  double m = 0.0;
+  for (long i = 0; i < static_cast<long>(p.size()); ++i) {
+    const double a = std::abs(p[i]);
+    if (std::isnan(a)) return INFINITY;
+    if (std::isgreater(a, m)) m = a;
+  }
+  return m;
+}
 
 using Impl = Reynolds2DWorkspace::Impl;
 
@@ -255,7 +268,12 @@ Reynolds2DSummary SolveActiveSet(const Grid2D& g, const lubricant::Lubricant& oi
     r.iterations = it;
     r.active_nodes = active;
     r.residual = r_max / scale;
-    if (!std::isfinite(r_max)) break;
+    // Diverged (issue 9): a NaN, or pressures on their way to an overflow
+    // (detail::kDivergedPressure_Pa, as 1D); reported as an infinite residual.
+    if (!std::isfinite(r_max) || MaxAbsPressure(ws.p_Pa) > detail::kDivergedPressure_Pa) {
+      r.residual = INFINITY;
+      break;
+    }
     if (it > 0 && r_max <= std::max(opt.tolerance, 1e-11) * scale) {
       r.active_nodes = 0;
       for (int q = 0; q < nu; ++q) {
