@@ -224,19 +224,19 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
         return os.str();
       };
       try {
-      if (elastic) {
-        coupled = elastic->Step(c, applied, guess, ws);
-        c.column_offset_m = elastic->offsets();  // the outputs see the accepted film
-        bal = coupled.balance;
-        solves += coupled.reynolds_solves;
-        couplings += coupled.iterations;
-        most_couplings = std::max(most_couplings, coupled.iterations);
-        if (!coupled.converged) bal.message = coupled.message;
-        bal.converged = bal.converged && coupled.converged;
-      } else {
-        bal = SolveRadialBalance(model, c, applied, guess, ws);
-        solves += bal.reynolds_solves;
-      }
+        if (elastic) {
+          coupled = elastic->Step(c, applied, guess, ws);
+          c.column_offset_m = elastic->offsets();  // the outputs see the accepted film
+          bal = coupled.balance;
+          solves += coupled.reynolds_solves;
+          couplings += coupled.iterations;
+          most_couplings = std::max(most_couplings, coupled.iterations);
+          if (!coupled.converged) bal.message = coupled.message;
+          bal.converged = bal.converged && coupled.converged;
+        } else {
+          bal = SolveRadialBalance(model, c, applied, guess, ws);
+          solves += bal.reynolds_solves;
+        }
       } catch (const SolverError& e) {
         throw SolverError(where() + e.what());
       }
