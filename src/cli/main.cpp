@@ -2,8 +2,10 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "ringsim/common/fp_exceptions.hpp"
 
 int main(int argc, char** argv) {
+  ringsim::EnableFloatingPointExceptions();  // debug builds: trap NaN-making operations (issue 9)
   CLI::App app{"ringsim — piston compression ring / cylinder liner tribology simulator"};
   app.require_subcommand(1);
   app.footer("Exit codes: 0 ok, 1 usage, 2 input error, 3 solver failure, 4 output error, 130/143 stopped by "

@@ -13,6 +13,7 @@
 #include "ringsim/cycle/conjunction.hpp"
 #include "ringsim/cycle/elastic_coupling.hpp"
 #include "ringsim/cycle/liner_film.hpp"
+#include "ringsim/cycle/plausibility.hpp"
 #include "ringsim/cycle/radial_balance.hpp"
 #include "ringsim/engine/engine.hpp"
 
@@ -211,18 +212,29 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       }
       BalanceSummary bal;
       CouplingSummary coupled;
-      if (elastic) {
-        coupled = elastic->Step(c, applied, guess, ws);
-        c.column_offset_m = elastic->offsets();  // the outputs see the accepted film
-        bal = coupled.balance;
-        solves += coupled.reynolds_solves;
-        couplings += coupled.iterations;
-        most_couplings = std::max(most_couplings, coupled.iterations);
-        if (!coupled.converged) bal.message = coupled.message;
-        bal.converged = bal.converged && coupled.converged;
-      } else {
-        bal = SolveRadialBalance(model, c, applied, guess, ws);
-        solves += bal.reynolds_solves;
+      // Every solver error names the crank angle (issue 9): one thrown from
+      // deep inside a solve (a singular factorisation) gets it here.
+      auto where = [&] {
+        std::ostringstream os;
+        os << "crank angle " << theta_deg << " deg (cycle " << cycle << "): ";
+        return os.str();
+      };
+      try {
+        if (elastic) {
+          coupled = elastic->Step(c, applied, guess, ws);
+          c.column_offset_m = elastic->offsets();  // the outputs see the accepted film
+          bal = coupled.balance;
+          solves += coupled.reynolds_solves;
+          couplings += coupled.iterations;
+          most_couplings = std::max(most_couplings, coupled.iterations);
+          if (!coupled.converged) bal.message = coupled.message;
+          bal.converged = bal.converged && coupled.converged;
+        } else {
+          bal = SolveRadialBalance(model, c, applied, guess, ws);
+          solves += bal.reynolds_solves;
+        }
+      } catch (const SolverError& e) {
+        throw SolverError(where() + e.what());
       }
       ++step_count;
       if (!bal.converged) {
@@ -242,7 +254,12 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       if (cycle > max_cycles) break;  // the extra cycle only measures periodicity
       if (k == 0 && cycle > 1) content_start = rows[steps - 1].oil_content_kg;
 
-      const ConjunctionOutputs out = EvaluateConjunctionOutputs(model, c, ws);
+      ConjunctionOutputs out;
+      try {
+        out = EvaluateConjunctionOutputs(model, c, ws);
+      } catch (const SolverError& e) {
+        throw SolverError(where() + "outputs of the balanced film: " + e.what());
+      }
       if (track_liner) liner.Deposit(z_before - lead, z - lead, out.oil_film_left_m);
       CrankStepResult& row = rows[k];
       row.crank_deg = theta_deg;
@@ -367,6 +384,10 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
   sum.mean_coupling_iterations = step_count > 0 ? static_cast<double>(couplings) / step_count : 0.0;
   sum.max_coupling_iterations = most_couplings;
   result.strokes = SummariseStrokes(result.steps);
+  // Issue 9: never a NaN in a result (SolverError naming the angle and
+  // quantity), and a finite but implausible one flagged.
+  CheckFiniteResult(result);
+  sum.warnings = PlausibilityWarnings(problem, result);
   sum.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -53,16 +53,19 @@ ResidualTest TestResidual(Reynolds1DWorkspace& ws, int n, double p_cav, double s
   ResidualTest t;
   t.scale = scale0;
   double probe = 0.0;  // stays 0 unless a NaN or infinity passes through
+  double p_max = 0.0;  // largest absolute pressure [Pa]
   for (int i = 1; i + 1 < n; ++i) {
     const double gap = ws.p_Pa[i] - p_cav;
     const double F = ws.residual[i];
     probe += 0.0 * gap + 0.0 * F;
+    p_max = std::max(p_max, std::abs(ws.p_Pa[i]));
     t.scale = std::max(t.scale, std::abs(gap));
     t.gap_sum += std::abs(gap);
     ws.cavitated[i] = F > ws.a_diag[i] * gap ? 1 : 0;
     t.active += ws.cavitated[i];
   }
-  t.finite = probe == 0.0;
+  // Not finite, or diverging towards an overflow (detail::kDivergedPressure_Pa).
+  t.finite = probe == 0.0 && p_max <= detail::kDivergedPressure_Pa;
   if (!t.finite) return t;
   const double limit = tolerance * t.scale;
   t.within = true;
@@ -257,6 +260,15 @@ Reynolds1DSummary SolveActiveSet(const Grid1D& g, const lubricant::Lubricant& oi
     const double scale0 = std::max({std::abs(in.p_combustion_Pa - in.p_crankcase_Pa),
                                     1e-2 * std::max({p_cav, in.p_combustion_Pa, in.p_crankcase_Pa}), 1.0});
     const ResidualTest test = TestResidual(ws, n, p_cav, scale0, std::max(opt.tolerance, 1e-11));
+    // Divergence check (issue 9): a NaN or infinity in p or F never turns
+    // back into a solution; stop now and report it, instead of iterating to
+    // the cap on NaN (the radial balance then takes the film as too thin).
+    if (!test.finite) {
+      s.change = INFINITY;
+      s.iterations = it;
+      s.converged = false;
+      return s;
+    }
     const int active = test.active;
     const double scale = test.scale;
     // Eq. 20 for the report: the last step against the new pressures.
@@ -360,6 +372,7 @@ Reynolds1DSummary SolveSor(const Grid1D& g, const lubricant::Lubricant& oil,
     }
     s.change = RelativeChange(ws.p_Pa, ws.p_prev, p_cav);
     s.iterations = sweep + 1;
+    if (!std::isfinite(s.change)) break;  // diverged (issue 9): not converged, reported as such
     if (s.change <= opt.sor_tolerance) {
       s.converged = true;
       break;
@@ -603,7 +616,7 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
     dW0 *= dx;
     slope = dWdh * dx + dw_a;
     have_sensitivity = true;
-    if (!(slope < 0.0) || !std::isfinite(slope)) break;  // not a decreasing load: fall back
+    if (!std::isfinite(slope) || !(slope < 0.0)) break;  // not a decreasing load: fall back
     // δh with the step limited to a factor of 4 in h_m (as the separate
     // iteration) and to the bounds.
     double h_next = h - (residual + dW0) / slope;
