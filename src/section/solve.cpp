@@ -145,21 +145,24 @@ SectionResult SolveSection(const SectionModel& model, const SectionLoads& loads,
     Eigen::VectorXd rhs(nf);
     for (int i = 0; i < n; ++i)
       if (map[i] >= 0) rhs[map[i]] = f[i];
-    Eigen::SparseMatrix<double> Kff(nf, nf);
-    Kff.reserve(K.nonZeros());
+    detail::LowerCsc Kff(nf, static_cast<std::size_t>(K.nonZeros()));
+    int at = 0;
     for (int j = 0; j < n; ++j) {
-      if (map[j] >= 0) Kff.startVec(map[j]);
+      if (map[j] >= 0) Kff.outer[static_cast<std::size_t>(map[j])] = at;
       for (Eigen::SparseMatrix<double>::InnerIterator it(K, j); it; ++it) {
         const int i = static_cast<int>(it.row());
-        if (map[i] >= 0 && map[j] >= 0)
-          Kff.insertBack(map[i], map[j]) = it.value();
-        else if (map[i] >= 0 && value[j] != 0.0)
+        if (map[i] >= 0 && map[j] >= 0) {
+          Kff.inner[static_cast<std::size_t>(at)] = map[i];
+          Kff.values[static_cast<std::size_t>(at)] = it.value();
+          ++at;
+        } else if (map[i] >= 0 && value[j] != 0.0) {
           rhs[map[i]] -= it.value() * value[j];
-        else if (map[j] >= 0 && i != j && value[i] != 0.0)
+        } else if (map[j] >= 0 && i != j && value[i] != 0.0) {
           rhs[map[j]] -= it.value() * value[i];
+        }
       }
     }
-    Kff.finalize();
+    Kff.outer[static_cast<std::size_t>(nf)] = at;
     const Eigen::VectorXd uf = detail::SolveSpd(Kff, rhs);
     for (int i = 0; i < n; ++i) u[i] = map[i] >= 0 ? uf[map[i]] : (h[i] ? value[i] : 0.0);
     sum.free_dofs = nf;
