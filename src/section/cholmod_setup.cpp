@@ -8,6 +8,8 @@
 
 #include <SuiteSparse_config.h>
 #include <algorithm>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <unordered_map>

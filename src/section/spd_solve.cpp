@@ -1,6 +1,7 @@
 // Sparse SPD solve (see header).
 #include "spd_solve.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <new>
 
