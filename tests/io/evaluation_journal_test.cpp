@@ -65,7 +65,10 @@ TEST(EvaluationJournal, DoublesRoundTripToTheSameBits) {
     const std::uint64_t b = rng();
     double v;
     std::memcpy(&v, &b, sizeof v);
-    if (!std::isnan(v)) values.push_back(v);
+    // NaN told by its bits: a comparison would raise FE_INVALID on a
+    // signalling NaN, which the test programs trap when NDEBUG is off.
+    const bool nan_bits = (b & 0x7ff0000000000000ull) == 0x7ff0000000000000ull && (b & 0x000fffffffffffffull) != 0;
+    if (!nan_bits) values.push_back(v);
   }
   for (double v : values) {
     const std::string token = EncodeDouble(v);
