@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "guarded.hpp"
 #include "interrupt.hpp"
+#include "journaled_run.hpp"
 #include "ringsim/common/interrupted.hpp"
 #include "ringsim/io/calibration_section.hpp"
 #include "ringsim/io/calibration_writer.hpp"
@@ -62,14 +63,6 @@ void PrintResult(const io::CalibrationSetup& setup, const inverse::CalibrationRe
   for (const auto& w : r.warnings) std::printf("warning: %s\n", w.c_str());
 }
 
-// A run that ends in an input or solver error has nothing worth resuming:
-// its journal goes, and so does the output folder when the run made it
-// (an input error writes nothing).
-void Discard(io::EvaluationJournal* journal, const std::string& dir, bool had_dir) {
-  journal->Retire();
-  std::error_code ec;
-  if (!had_dir && std::filesystem::is_empty(dir, ec)) std::filesystem::remove(dir, ec);
-}
 
 }  // namespace
 
@@ -110,18 +103,8 @@ int RunCalibrate(const CalibrateArgs& args) {
         journal.Append(io::CalibrationJournalKey(s.trace, s.x), io::CalibrationJournalOutcome(s));
     };
     callbacks.stop_requested = InterruptRequested;
-    inverse::CalibrationResult result;
-    try {
-      result = inverse::Calibrate(setup.parameters, setup.traces, setup.options, callbacks);
-    } catch (const Interrupted& e) {
-      throw Interrupted(e.evaluations(), journal_path);
-    } catch (const InputError&) {
-      if (!unreadable) Discard(&journal, dir, had_dir);
-      throw;
-    } catch (const SolverError&) {
-      Discard(&journal, dir, had_dir);
-      throw;
-    }
+    const inverse::CalibrationResult result =
+        RunJournaled(journal, journal_path, unreadable, dir, had_dir, [&] { return inverse::Calibrate(setup.parameters, setup.traces, setup.options, callbacks); });
     if (journal.diverged())
       std::fprintf(stderr, "warning: the fit left the journal's path after %zu of its %zu simulations; the rest "
                            "were simulated again\n", journal.served(), journal.recorded());

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "guarded.hpp"
 #include "interrupt.hpp"
+#include "journaled_run.hpp"
 #include "ringsim/common/interrupted.hpp"
 #include "ringsim/inverse/design_run.hpp"
 #include "ringsim/io/evaluation_journal.hpp"
@@ -53,14 +54,6 @@ void PrintComparison(const inverse::DesignProblem& problem, const inverse::Desig
               s.wall_time_s > 0 ? 100.0 * s.model_time_s / s.wall_time_s : 0.0);
 }
 
-// A run that ends in an input or solver error has nothing worth resuming:
-// its journal goes, and so does the output folder when the run made it
-// (an input error writes nothing).
-void Discard(io::EvaluationJournal* journal, const std::string& dir, bool had_dir) {
-  journal->Retire();
-  std::error_code ec;
-  if (!had_dir && std::filesystem::is_empty(dir, ec)) std::filesystem::remove(dir, ec);
-}
 
 }  // namespace
 
@@ -113,18 +106,8 @@ int RunOptimise(const OptimiseArgs& args) {
                        r.replayed ? "  (journal)" : "");
       };
     }
-    inverse::DesignResult result;
-    try {
-      result = inverse::RunDesignStudy(problem, hooks);
-    } catch (const Interrupted& e) {
-      throw Interrupted(e.evaluations(), journal_path);
-    } catch (const InputError&) {
-      if (!unreadable) Discard(&journal, dir, had_dir);
-      throw;
-    } catch (const SolverError&) {
-      Discard(&journal, dir, had_dir);
-      throw;
-    }
+    const inverse::DesignResult result =
+        RunJournaled(journal, journal_path, unreadable, dir, had_dir, [&] { return inverse::RunDesignStudy(problem, hooks); });
     if (journal.diverged())
       std::fprintf(stderr, "warning: the minimisation left the journal's path after %zu of its %zu evaluations; "
                            "the rest were simulated again\n", journal.served(), journal.recorded());

@@ -1,6 +1,8 @@
 #pragma once
 // Node properties and the finite-volume rows of the 1D Reynolds equation
 // (SPEC §5, docs/theory.md "Discretisation"); private to the reynolds module.
+#include <cmath>
+
 #include "ringsim/lubricant/lubricant.hpp"
 #include "ringsim/reynolds/reynolds1d.hpp"
 
@@ -11,6 +13,19 @@ namespace ringsim::reynolds::detail {
 /// a few times below where the piezoviscous laws overflow (exp(αp) at
 /// α = 20/GPa overflows near 35 GPa); an iterate past it is diverging [Pa].
 inline constexpr double kDivergedPressure_Pa = 1e10;
+
+/// Largest |p| [Pa]; ∞ when a NaN is present (quiet comparisons: no FP
+/// trap); what the 2D solvers test against kDivergedPressure_Pa.
+template <class V>
+double MaxAbsPressure(const V& p) {
+  double m = 0.0;
+  for (long i = 0; i < static_cast<long>(p.size()); ++i) {
+    const double a = std::abs(p[i]);
+    if (std::isnan(a)) return INFINITY;
+    if (std::isgreater(a, m)) m = a;
+  }
+  return m;
+}
 
 /// True when ρ or η depends on pressure (the Newton Jacobian differs from A).
 bool PressureDependent(const lubricant::Lubricant& oil);

@@ -22,18 +22,6 @@ Jfo2DWorkspace& Jfo2DWorkspace::operator=(Jfo2DWorkspace&&) noexcept = default;
 
 namespace {
 
-/// Largest |p| [Pa]; ∞ when a NaN is present (quiet comparisons: no FP trap).
-template <class V>
-double MaxAbsPressure(const V& p) {
-  double m = 0.0;
-  for (long i = 0; i < static_cast<long>(p.size()); ++i) {
-    const double a = std::abs(p[i]);
-    if (std::isnan(a)) return INFINITY;
-    if (std::isgreater(a, m)) m = a;
-  }
-  return m;
-}
-
 using Impl2D = Reynolds2DWorkspace::Impl;
 using ImplJfo = Jfo2DWorkspace::Impl;
 
@@ -255,7 +243,7 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
     r.residual = r_max;
     // Diverged (issue 9): a NaN, or pressures on their way to an overflow
     // (detail::kDivergedPressure_Pa, as 1D); reported as an infinite residual.
-    if (!std::isfinite(r_max) || MaxAbsPressure(ws.p_Pa) > detail::kDivergedPressure_Pa) {
+    if (!std::isfinite(r_max) || detail::MaxAbsPressure(ws.p_Pa) > detail::kDivergedPressure_Pa) {
       r.residual = INFINITY;
       break;
     }

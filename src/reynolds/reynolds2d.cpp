@@ -76,18 +76,6 @@ void CheckInput2D(const Grid2D& g, const Reynolds2DOptions& opt, const Reynolds2
 
 namespace {
 
-/// Largest |p| [Pa]; ∞ when a NaN is present (quiet comparisons: no FP trap).
-template <class V>
-double MaxAbsPressure(const V& p) {
-  double m = 0.0;
-  for (long i = 0; i < static_cast<long>(p.size()); ++i) {
-    const double a = std::abs(p[i]);
-    if (std::isnan(a)) return INFINITY;
-    if (std::isgreater(a, m)) m = a;
-  }
-  return m;
-}
-
 using Impl = Reynolds2DWorkspace::Impl;
 
 bool PressureDependent(const lubricant::Lubricant& oil) {
@@ -270,7 +258,7 @@ Reynolds2DSummary SolveActiveSet(const Grid2D& g, const lubricant::Lubricant& oi
     r.residual = r_max / scale;
     // Diverged (issue 9): a NaN, or pressures on their way to an overflow
     // (detail::kDivergedPressure_Pa, as 1D); reported as an infinite residual.
-    if (!std::isfinite(r_max) || MaxAbsPressure(ws.p_Pa) > detail::kDivergedPressure_Pa) {
+    if (!std::isfinite(r_max) || detail::MaxAbsPressure(ws.p_Pa) > detail::kDivergedPressure_Pa) {
       r.residual = INFINITY;
       break;
     }
