@@ -113,7 +113,8 @@ ConjunctionLoads SolveConjunctionLoads(const ConjunctionModel& model, const Conj
     loads.film_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i]; });
     loads.film_gauge_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i] - p_cav; });
     double asperity_slope;
-    model.face_asperity_load().Evaluate(h_min_m, &loads.asperity_N_per_m, &asperity_slope);
+    model.face_asperity_load().Evaluate(h_min_m - ws.asperity_interference_m, &loads.asperity_N_per_m,
+                                        &asperity_slope);
     if (want_slope)
       loads.slope_N_per_m2 = reynolds::JfoLoadSensitivity(g, jin, ws.reynolds, ws.jfo) + asperity_slope;
     return loads;
@@ -124,10 +125,19 @@ ConjunctionLoads SolveConjunctionLoads(const ConjunctionModel& model, const Conj
   loads.film_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i]; });
   loads.film_gauge_N_per_m = Integrate(n, g.dx_m, [&](int i) { return p[i] - p_cav; });
   double asperity_slope;
-  model.face_asperity_load().Evaluate(h_min_m, &loads.asperity_N_per_m, &asperity_slope);
+  model.face_asperity_load().Evaluate(h_min_m - ws.asperity_interference_m, &loads.asperity_N_per_m,
+                                      &asperity_slope);
   if (want_slope)
     loads.slope_N_per_m2 = reynolds::LoadSensitivity(g, in, ws.reynolds) + asperity_slope;
   return loads;
+}
+
+double AsperityLoad_N_per_m(const ConjunctionModel& model, const ConjunctionCondition& c, double h_min_m,
+                            double interference_m, double* slope_N_per_m2) {
+  if (model.two_d()) return AsperityLoad2D(model, c, h_min_m, interference_m, slope_N_per_m2, nullptr);
+  double load;
+  model.face_asperity_load().Evaluate(h_min_m - interference_m, &load, slope_N_per_m2);
+  return load;
 }
 
 ConjunctionOutputs EvaluateConjunctionOutputs(const ConjunctionModel& model,
@@ -197,8 +207,9 @@ ConjunctionOutputs EvaluateSliceOutputs(const ConjunctionModel& model, const Con
   area.assign(n, 0.0);
   const double h_contact = asp.negligible_contact_film_m();
   const auto& face_contact = model.face_asperity_load();
+  const double interference = ws.asperity_interference_m;  // asperities see h − δ
   for (int i = 0; i < n; ++i)
-    if (h[i] < h_contact) area[i] = face_contact.AreaFraction(h[i]);
+    if (h[i] - interference < h_contact) area[i] = face_contact.AreaFraction(h[i] - interference);
   out.friction_viscous_N_per_m = Integrate(n, dx, [&](int i) {
     const double couette = rs.eta_Pa_s[i] * U / h[i] * theta[i];
     const double poiseuille = -0.5 * h[i] * dpdx(i);
@@ -215,7 +226,7 @@ ConjunctionOutputs EvaluateSliceOutputs(const ConjunctionModel& model, const Con
   // the film at the lowest node of the profile (s = 0 there).
   const int i_min = static_cast<int>(std::min_element(h.begin(), h.end()) - h.begin());
   double asperity_load, asperity_slope;
-  model.face_asperity_load().Evaluate(h[i_min], &asperity_load, &asperity_slope);
+  model.face_asperity_load().Evaluate(h[i_min] - interference, &asperity_load, &asperity_slope);
   const double tau0 = asp.spec().enabled ? asp.spec().eyring_stress_Pa : 0.0;
   out.friction_boundary_N_per_m =
       sign * (tau0 * Integrate(n, dx, [&](int i) { return area[i]; }) +

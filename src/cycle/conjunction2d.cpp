@@ -144,19 +144,28 @@ ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const Co
   ws.last_h_min_m = h_min_m;
   loads.film_N_per_m = MeanFilmLoad(model, ws);
   loads.film_gauge_N_per_m = loads.film_N_per_m - p_cav * model.face_width_m();
+  double asperity_slope = 0.0;
+  loads.asperity_N_per_m =
+      AsperityLoad2D(model, c, h_min_m, ws.asperity_interference_m, &asperity_slope, &ws.column_asperity_N_per_m);
+  if (want_slope) loads.slope_N_per_m2 = film_slope + asperity_slope;
+  return loads;
+}
+
+double AsperityLoad2D(const ConjunctionModel& model, const ConjunctionCondition& c, double h_min_m,
+                      double interference_m, double* slope_N_per_m2, std::vector<double>* column_N_per_m) {
+  const std::span<const double> offset = Offsets(model, c);
   double asperity = 0.0, asperity_slope = 0.0;
-  ws.column_asperity_N_per_m.assign(model.grid2d().nphi(), 0.0);
+  if (column_N_per_m) column_N_per_m->assign(model.grid2d().nphi(), 0.0);
   for (int j : model.ring_columns()) {
     double a, da;
-    model.face_asperity_load().Evaluate(h_min_m + offset[j], &a, &da);
-    ws.column_asperity_N_per_m[j] = a;
+    model.face_asperity_load().Evaluate(h_min_m + offset[j] - interference_m, &a, &da);
+    if (column_N_per_m) (*column_N_per_m)[j] = a;
     asperity += a;
     asperity_slope += da;
   }
   const double columns = static_cast<double>(model.ring_columns().size());
-  loads.asperity_N_per_m = asperity / columns;
-  if (want_slope) loads.slope_N_per_m2 = film_slope + asperity_slope / columns;
-  return loads;
+  *slope_N_per_m2 = asperity_slope / columns;
+  return asperity / columns;
 }
 
 ConjunctionOutputs EvaluateConjunctionOutputs2D(const ConjunctionModel& model, const ConjunctionCondition& c,
@@ -179,6 +188,7 @@ ConjunctionOutputs EvaluateConjunctionOutputs2D(const ConjunctionModel& model, c
   out.friction_viscous_N_per_m = out.friction_boundary_N_per_m = out.mass_flow_kg_per_m_s = 0.0;
   out.trailing_film_fraction = out.oil_film_left_m = 0.0;
   out.p_max_Pa = *std::max_element(ws.reynolds2d.p_Pa.begin(), ws.reynolds2d.p_Pa.end());
+  col.asperity_interference_m = ws.asperity_interference_m;
   for (int j : model.ring_columns()) {
     col.h_node_m.assign(ws.h_node_m.begin() + j * nx, ws.h_node_m.begin() + (j + 1) * nx);
     col.h_face_m.assign(ws.h_face_m.begin() + j * (nx - 1), ws.h_face_m.begin() + (j + 1) * (nx - 1));

@@ -16,6 +16,12 @@ inline constexpr double kDeadCentreSpeed_m_s = 1e-9;
 ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const ConjunctionCondition& c,
                                          double h_min_m, bool want_slope, ConjunctionWorkspace& ws);
 
+/// Mean asperity load over the ring's columns at h_m with the mean-plane
+/// interference δ [N/m], its slope d/dh_m in *slope; per column in
+/// *column_N_per_m when given (size n_phi, 0 in the gap).
+double AsperityLoad2D(const ConjunctionModel& model, const ConjunctionCondition& c, double h_min_m,
+                      double interference_m, double* slope_N_per_m2, std::vector<double>* column_N_per_m);
+
 /// Outputs of the last 2D solve, column by column through EvaluateSliceOutputs.
 ConjunctionOutputs EvaluateConjunctionOutputs2D(const ConjunctionModel& model, const ConjunctionCondition& c,
                                                 ConjunctionWorkspace& ws);

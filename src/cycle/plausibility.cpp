@@ -24,6 +24,7 @@ std::vector<Field> RowFields(const CrankStepResult& r) {
           {"viscosity_Pa_s", r.viscosity_Pa_s},
           {"h_min_m", r.h_min_m},
           {"lambda", r.lambda},
+          {"asperity_interference_m", r.asperity_interference_m},
           {"applied_load_N", r.applied_load_N},
           {"hydrodynamic_load_N", r.hydrodynamic_load_N},
           {"asperity_load_N", r.asperity_load_N},
@@ -132,6 +133,26 @@ std::vector<std::string> PlausibilityWarnings(const Problem& problem, const Cycl
       os << "film below the composite roughness (lambda = h_m/sigma < 1) over "
          << Number(100.0 * fraction) << " % of the cycle (lowest lambda " << Number(worst)
          << "): mostly boundary lubrication, outside the smooth-film model's range";
+      out.push_back(os.str());
+    }
+  }
+  {
+    // Mean-plane interference (radial_balance.hpp): the load exceeded what
+    // film and asperities carry at the smallest film allowed.
+    int steps = 0;
+    double deepest = 0.0, deepest_deg = 0.0, lambda = 0.0;
+    for (const CrankStepResult& r : result.steps)
+      if (r.asperity_interference_m > 0.0) {
+        ++steps;
+        if (r.asperity_interference_m > deepest)
+          deepest = r.asperity_interference_m, deepest_deg = r.crank_deg, lambda = r.lambda;
+      }
+    if (steps > 0) {
+      std::ostringstream os;
+      os << "ring overload: at " << steps << " crank step(s) the load exceeded what the film and the "
+         << "asperities carry at the smallest film allowed, and the asperities' mean planes interfere "
+         << "(deepest " << Number(deepest * 1e6) << " um, lambda " << Number(lambda) << ", at crank angle "
+         << Number(deepest_deg) << " deg): scuffing risk; Greenwood-Tripp is stretched there";
       out.push_back(os.str());
     }
   }

@@ -198,6 +198,8 @@ bool Problem::IsValid(std::string* why) const {
     return validation::Reject(why, "bore: a measured table (file) is not supported with [ring] model = \"elastic\" "
                                    "yet; give distortion_orders");
   if (!Section("solver", why, [&](std::string* w) { return reynolds.IsValid(w); })) return false;
+  if (!cycle.squeeze && !contact.enabled)
+    return validation::Reject(why, std::string("solver: ") + kQuasiStaticNeedsContact);
   return Section("solver", why, [&](std::string* w) { return cycle.IsValid(w); });
 }
 

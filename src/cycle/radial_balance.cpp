@@ -107,6 +107,72 @@ FilmSolve SolveLoadsGuarded(const ConjunctionModel& model, const ConjunctionCond
   return attempt();
 }
 
+/// Deepest mean-plane interference the balance may use, as a film ratio:
+/// at λ = −3 all but 0.13 % of the asperities touch (F_0(−3) = 0.9987), and
+/// Greenwood–Tripp's sparse-contact picture has nothing left to describe.
+constexpr double kMostNegativeLambda = -3.0;
+
+/// The fallback of SolveRadialBalance when the load exceeds what film and
+/// asperities carry at the thinnest film the film solver takes, h_floor (the
+/// smallest film allowed, or the thinnest one whose pressures stay finite):
+/// the film stays at h_floor and the asperities' mean planes come closer by
+/// δ, so they carry W_a(h_floor − δ) (Greenwood–Tripp at λ < 0; docs/theory.md,
+/// "Mean-plane interference"). W_a grows monotonically with δ, so δ follows
+/// from the asperity load alone by safeguarded Newton, without film solves;
+/// one film solve at the end leaves the workspace consistent for the outputs.
+/// False (and s untouched but for the message) when even λ = −3 falls short.
+bool SolveWithInterference(const ConjunctionModel& model, const ConjunctionCondition& c,
+                           double applied_N_per_m, double h_floor_m, ConjunctionWorkspace& ws,
+                           BalanceSummary& s) {
+  const CycleOptions& opt = model.problem().cycle;
+  const double sigma = model.asperity().sigma_m();
+  if (!model.asperity().spec().enabled || !(sigma > 0.0)) return false;
+  ws.asperity_interference_m = 0.0;
+  std::string error;
+  if (SolveLoadsGuarded(model, c, h_floor_m, ws, s, &error) != FilmSolve::kOk) return false;
+  ++s.iterations;
+  const double carried_by_film = s.loads.film_N_per_m;
+  const double target = applied_N_per_m - carried_by_film;  // what the asperities must carry
+  double slope = 0.0;
+  auto asperity = [&](double delta) { return AsperityLoad_N_per_m(model, c, h_floor_m, delta, &slope); };
+  double lo = 0.0, hi = h_floor_m - kMostNegativeLambda * sigma;  // δ bracket
+  if (!(asperity(hi) >= target)) {
+    std::ostringstream os;
+    os << "the asperities carry " << asperity(hi) << " N/m at the deepest mean-plane interference "
+       << "allowed (lambda = " << kMostNegativeLambda << "), short of the " << target
+       << " N/m the film leaves (applied load " << applied_N_per_m << " N/m); ";
+    s.message = os.str();
+    return false;
+  }
+  double delta = 0.5 * (lo + hi);
+  for (int it = 1; it <= opt.max_balance_iterations; ++it) {
+    const double residual = asperity(delta) - target;  // grows with δ
+    if (std::abs(residual) <= 0.1 * opt.load_tolerance * applied_N_per_m) break;
+    if (residual > 0.0) hi = delta; else lo = delta;
+    const double d_residual = -slope;  // dW_a/dδ = −dW_a/dh
+    double next = 0.5 * (lo + hi);
+    if (d_residual > 0.0 && std::isfinite(d_residual)) {
+      const double newton = delta - residual / d_residual;
+      if (newton > lo && newton < hi) next = newton;
+    }
+    if (hi - lo <= 1e-15 * hi) break;
+    delta = next;
+  }
+  ws.asperity_interference_m = delta;
+  if (SolveLoadsGuarded(model, c, h_floor_m, ws, s, &error) != FilmSolve::kOk) {
+    ws.asperity_interference_m = 0.0;
+    return false;
+  }
+  ++s.iterations;
+  const double residual = s.loads.film_N_per_m + s.loads.asperity_N_per_m - applied_N_per_m;
+  s.relative_residual = std::abs(residual) / applied_N_per_m;
+  s.h_min_m = h_floor_m;
+  s.interference_m = delta;
+  s.converged = s.relative_residual <= opt.load_tolerance;
+  if (!s.converged) ws.asperity_interference_m = 0.0;
+  return s.converged;
+}
+
 }  // namespace
 
 BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const ConjunctionCondition& c,
@@ -114,6 +180,7 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
                                   ConjunctionWorkspace& ws) {
   const CycleOptions& opt = model.problem().cycle;
   BalanceSummary s;
+  ws.asperity_interference_m = 0.0;
   if (SolveCombined(model, c, applied_N_per_m, h_guess_m, ws, s)) return s;
   // The total load W(h) decreases monotonically with h: a residual > 0
   // means the film is too thin. The bracket [lo, hi] always holds the root.
@@ -122,6 +189,7 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
   constexpr int kMaxHalvings = 4;
   int halvings = 0;
   double h_ok = 0.0;  // the last h_m whose film solve converged (0: none yet)
+  double residual_ok = 0.0;  // its load residual (< 0: the film carries too little)
   for (int it = 1; it <= opt.max_balance_iterations; ++it) {
     std::string error;
     const FilmSolve solved = SolveLoadsGuarded(model, c, h, ws, s, &error);
@@ -165,6 +233,7 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
     }
     h_ok = h;
     const double residual = s.loads.film_N_per_m + s.loads.asperity_N_per_m - applied_N_per_m;
+    residual_ok = residual;
     s.relative_residual = std::abs(residual) / applied_N_per_m;
     if (s.relative_residual <= opt.load_tolerance) {
       s.converged = true;
@@ -183,9 +252,17 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
     if (hi / lo < 1.0 + 1e-14) break;
     h = next;
   }
+  // The load exceeds what film and asperities carry at the smallest film
+  // allowed: the asperities' mean planes interfere.
+  const bool at_floor = h_ok > 0.0 && residual_ok < 0.0 && h_ok <= opt.min_film_m * (1.0 + 1e-6);
+  if (at_floor) {
+    const int iterations = s.iterations;
+    if (SolveWithInterference(model, c, applied_N_per_m, opt.min_film_m, ws, s)) return s;
+    s.iterations = std::max(s.iterations, iterations);
+  }
   std::ostringstream os;
-  if (s.h_min_m <= opt.min_film_m * (1.0 + 1e-9))
-    os << "the applied load " << applied_N_per_m << " N/m exceeds the film and asperity load at the "
+  if (s.h_min_m <= opt.min_film_m * (1.0 + 1e-6) || at_floor)
+    os << s.message << "the applied load " << applied_N_per_m << " N/m exceeds the film and asperity load at the "
        << "smallest film allowed (solver min film " << opt.min_film_m
        << " m): no radial balance exists (in quasi-static mode only asperities carry load at the "
        << "dead centres); ";

@@ -42,6 +42,7 @@ RunningFaceState RunningFaceAt(const Problem& problem, const CycleResult& result
     c.dt_s = step_deg * std::numbers::pi / 180.0 / problem.engine.omega_rad_s();
     c.rho_h_old_kg_m2 = rho_h;
   }
+  ws.asperity_interference_m = row.asperity_interference_m;
   const ConjunctionLoads loads = SolveConjunctionLoads(model, c, row.h_min_m, false, ws);
   if (!loads.reynolds.converged)
     throw SolverError("section loads: the Reynolds solve at crank angle " + std::to_string(row.crank_deg) +
@@ -58,7 +59,7 @@ RunningFaceState RunningFaceAt(const Problem& problem, const CycleResult& result
   s.x_m = model.grid().x_m;
   s.film_Pa = ws.reynolds.p_Pa;
   s.asperity_Pa.resize(s.x_m.size());
-  for (std::size_t i = 0; i < s.x_m.size(); ++i) s.asperity_Pa[i] = model.asperity().Pressure_Pa(ws.h_node_m[i]);
+  for (std::size_t i = 0; i < s.x_m.size(); ++i) s.asperity_Pa[i] = model.asperity().Pressure_Pa(ws.h_node_m[i] - ws.asperity_interference_m);
   const double circ = model.circumference_m();
   s.film_N_per_m = loads.film_N_per_m;
   s.cycle_film_N_per_m = row.hydrodynamic_load_N / circ;

@@ -270,7 +270,10 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       row.liner_temperature_K = c.temperature_K;
       row.viscosity_Pa_s = out.viscosity_at_min_film_Pa_s;
       row.h_min_m = bal.h_min_m;
-      row.lambda = model.asperity().sigma_m() > 0.0 ? bal.h_min_m / model.asperity().sigma_m() : 0.0;
+      row.asperity_interference_m = bal.interference_m;
+      row.lambda = model.asperity().sigma_m() > 0.0
+                       ? (bal.h_min_m - bal.interference_m) / model.asperity().sigma_m()
+                       : 0.0;
       row.applied_load_N = applied * circ;
       row.hydrodynamic_load_N = bal.loads.film_N_per_m * circ;
       row.asperity_load_N = bal.loads.asperity_N_per_m * circ;

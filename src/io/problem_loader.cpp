@@ -543,6 +543,7 @@ cycle::Problem ParseProblem(std::string_view toml_text, const std::string& file_
   ReadOil(top.Sub("oil"), p.liner, &p.oil);
   ReadBore(top.Sub("bore"), base_dir, p.engine.bore_m, &p.bore, &p.data_files.bore_table);
   ReadSolver(top.Sub("solver"), &p.reynolds, &p.cycle, &p.film);
+  if (!p.cycle.squeeze && !p.contact.enabled) top.Sub("solver").Fail("mode", cycle::kQuasiStaticNeedsContact);
   if (p.ring.structure.model == ring::RingModel::kElastic) {
     // SPEC §6: the elastic ring's Δ(φ) needs the film around the circumference.
     if (p.film.dimension != cycle::FilmDimension::k2D)

@@ -27,6 +27,7 @@ const Column kColumns[] = {
     {"viscosity_mPa_s", [](const cycle::CrankStepResult& r) { return r.viscosity_Pa_s * 1e3; }},
     {"h_min_um", [](const cycle::CrankStepResult& r) { return r.h_min_m * 1e6; }},
     {"lambda", [](const cycle::CrankStepResult& r) { return r.lambda; }},
+    {"asperity_interference_um", [](const cycle::CrankStepResult& r) { return r.asperity_interference_m * 1e6; }},
     {"applied_load_N", [](const cycle::CrankStepResult& r) { return r.applied_load_N; }},
     {"hydrodynamic_load_N", [](const cycle::CrankStepResult& r) { return r.hydrodynamic_load_N; }},
     {"asperity_load_N", [](const cycle::CrankStepResult& r) { return r.asperity_load_N; }},

@@ -8,6 +8,8 @@
 
 #include "ringsim/common/input_error.hpp"
 #include "ringsim/cycle/conjunction.hpp"
+#include "ringsim/cycle/plausibility.hpp"
+#include "ringsim/cycle/radial_balance.hpp"
 #include "ringsim/cycle/simulator.hpp"
 #include "ringsim/io/problem_loader.hpp"
 #include "ringsim/io/result_writer.hpp"
@@ -155,22 +157,70 @@ TEST(Cycle, SqueezeKeepsAThickerFilmAtDeadCentresThanQuasiStatic) {
     EXPECT_GT(transient.steps[k].h_min_m, 1.2 * quasi.steps[k].h_min_m) << k << " deg";
 }
 
-TEST(Cycle, QuasiStaticFiringTdcWithoutSqueezeFailsWithAClearMessage) {
-  // The seed engine at firing TDC: the gas load exceeds what the asperities
-  // of a rigid ring can carry without a squeeze film. The error must say
-  // where and why, not return a NaN.
+TEST(Cycle, QuasiStaticFiringTdcIsCarriedByMeanPlaneInterference) {
+  // The seed engine at firing TDC without a squeeze film: the gas load
+  // exceeds what film and asperities carry at the smallest film allowed
+  // (1 nm). The asperities' mean planes then interfere (radial_balance.hpp):
+  // the film stays at 1 nm, λ goes below 0, every row is balanced, and the
+  // summary warns of the overload.
   Problem p = Load("seed_engine_1500rpm.toml");
   p.cycle.squeeze = false;
   p.cycle.crank_step_deg = 2.0;
-  try {
-    SimulateCycle(p);
-    ADD_FAILURE() << "expected no quasi-static balance at firing TDC";
-  } catch (const SolverError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("crank angle"), std::string::npos) << m;
-    EXPECT_NE(m.find("residual"), std::string::npos) << m;
-    EXPECT_NE(m.find("smallest film"), std::string::npos) << m;
+  const CycleResult r = SimulateCycle(p);
+  int interfering = 0;
+  for (const auto& row : r.steps) {
+    EXPECT_LE(std::abs(row.hydrodynamic_load_N + row.asperity_load_N - row.applied_load_N) / row.applied_load_N,
+              10.0 * p.cycle.load_tolerance)
+        << row.crank_deg;
+    if (row.asperity_interference_m > 0.0) {
+      ++interfering;
+      EXPECT_EQ(row.h_min_m, p.cycle.min_film_m) << row.crank_deg;
+      EXPECT_LT(row.lambda, 0.0) << row.crank_deg;
+      EXPECT_GE(row.lambda, -3.0) << row.crank_deg;
+    } else {
+      EXPECT_GT(row.lambda, 0.0) << row.crank_deg;
+    }
   }
+  // Only near firing TDC, where the gas load peaks and U → 0.
+  EXPECT_GT(interfering, 0);
+  EXPECT_LT(interfering, 20);
+  EXPECT_GT(r.steps[180].asperity_interference_m, 0.0);  // 360°
+  bool warned = false;
+  for (const auto& w : PlausibilityWarnings(p, r)) warned = warned || w.find("ring overload") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
+TEST(RadialBalance, InterferenceStopsAtLambdaMinusThree) {
+  // A load far beyond the asperities' capacity at λ = −3: a clear failure
+  // that says so, not a balance at an absurd penetration.
+  const Problem p = Load("seed_engine_1500rpm.toml");
+  const ConjunctionModel model(p);
+  ConjunctionWorkspace ws;
+  ConjunctionCondition c;
+  c.temperature_K = 400.0;
+  double slope;
+  const double sigma = model.asperity().sigma_m();
+  const double deepest =
+      AsperityLoad_N_per_m(model, c, p.cycle.min_film_m, p.cycle.min_film_m + 3.0 * sigma, &slope);
+  // Just below the capacity: balanced by interference, δ < 1 nm + 3σ.
+  BalanceSummary ok = SolveRadialBalance(model, c, 0.9 * deepest, 1e-6, ws);
+  ASSERT_TRUE(ok.converged) << ok.message;
+  EXPECT_EQ(ok.h_min_m, p.cycle.min_film_m);
+  EXPECT_GT(ok.interference_m, 2.0 * sigma);
+  EXPECT_LT(ok.interference_m, p.cycle.min_film_m + 3.0 * sigma);
+  EXPECT_NEAR(ok.loads.film_N_per_m + ok.loads.asperity_N_per_m, 0.9 * deepest, 1e-6 * deepest);
+  EXPECT_DOUBLE_EQ(ws.asperity_interference_m, ok.interference_m);
+  // Beyond it: reported, with where it stopped.
+  const BalanceSummary bad = SolveRadialBalance(model, c, 1.5 * deepest, 1e-6, ws);
+  EXPECT_FALSE(bad.converged);
+  EXPECT_NE(bad.message.find("deepest mean-plane interference allowed (lambda = -3)"), std::string::npos)
+      << bad.message;
+  EXPECT_NE(bad.message.find("smallest film allowed"), std::string::npos) << bad.message;
+  // The next balance starts without interference.
+  const BalanceSummary light = SolveRadialBalance(model, c, 1000.0, 1e-6, ws);
+  ASSERT_TRUE(light.converged) << light.message;
+  EXPECT_EQ(light.interference_m, 0.0);
+  EXPECT_GT(light.h_min_m, p.cycle.min_film_m);
 }
 
 }  // namespace

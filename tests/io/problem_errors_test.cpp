@@ -153,6 +153,15 @@ TEST(ProblemErrors, CrossFieldRules) {
                       "cover the face [-0.6, 0.6] mm"});
 }
 
+TEST(ProblemErrors, QuasiStaticWithoutContact) {
+  // At a dead centre nothing but the asperities could carry the ring.
+  ExpectRejected(kMinimal + "[contact]\nmodel = \"none\"\n[solver]\nmode = \"quasi_static\"\n", 18,
+                 {"bad.toml:18: solver.mode: mode = \"quasi_static\" needs asperity contact",
+                  "no radial balance exists"});
+  EXPECT_NO_THROW(ParseProblem(kMinimal + "[contact]\nmodel = \"none\"\n", "ok.toml", kDataDir));
+  EXPECT_NO_THROW(ParseProblem(kMinimal + "[solver]\nmode = \"quasi_static\"\n", "ok.toml", kDataDir));
+}
+
 TEST(ProblemErrors, OtherRanges) {
   ExpectRejected(kMinimal + "[solver]\nsor_relaxation = 2\n", 16, {"solver.sor_relaxation: 2 must be in (0, 2)"});
   ExpectRejected(kMinimal + "[solver]\nnodes = 3\n", 16, {"solver.nodes: 3 must be in [5, 100000]"});

@@ -203,13 +203,15 @@ TEST(ProblemLoader, DefaultsAreTheStructDefaults) {
 
 TEST(ProblemLoader, EnumsAndModes) {
   std::string text = kMinimal +
-                     "[solver]\nmethod = \"sor\"\nmode = \"quasi_static\"\nnodes = 101\n"
+                     "[solver]\nmethod = \"sor\"\nnodes = 101\n"
                      "[contact]\nmodel = \"none\"\nfunctions = \"seed_polynomial\"\nconvention = \"seed\"\n";
   text = Replace(text, "[oil]\n", "[oil]\nviscosity_model = \"barus\"\ntemperature_law = \"vogel\"\n"
                                   "vogel_theta3_K = 100\ndensity_model = \"constant\"\nshear_thinning = true\n");
   const cycle::Problem p = Parse(text);
   EXPECT_EQ(p.reynolds.method, reynolds::Method::kSor);
-  EXPECT_FALSE(p.cycle.squeeze);
+  EXPECT_TRUE(p.cycle.squeeze);
+  // Quasi-static mode needs the asperities (ProblemErrors.QuasiStaticWithoutContact).
+  EXPECT_FALSE(Parse(kMinimal + "[solver]\nmode = \"quasi_static\"\n").cycle.squeeze);
   EXPECT_EQ(p.reynolds.nodes, 101);
   EXPECT_FALSE(p.contact.enabled);
   EXPECT_EQ(p.contact.functions, contact::GtFunctions::kSeedPolynomial);

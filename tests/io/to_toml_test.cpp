@@ -152,7 +152,7 @@ TEST(ToToml, VariantsReachEveryWriterBranch) {
                      "[below_ring]\nmodel = \"constant\"\npressure_bar = 1.2\n"
                      "[liner]\ntemperature_tdc_C = 133.3\n"
                      "[contact]\nmodel = \"none\"\nliner_rq_um = 0.31\nfunctions = \"seed_polynomial\"\n"
-                     "[solver]\nmethod = \"sor\"\nmode = \"quasi_static\"\nsor_relaxation = 1.3\n"
+                     "[solver]\nmethod = \"sor\"\nsor_relaxation = 1.3\n"
                      "crank_step_deg = 0.25\nnodes = 57\n";
   text = Replace(text, "[oil]\n", "[oil]\ntemperature_law = \"vogel\"\nvogel_theta3_K = 101.5\n"
                                   "density_model = \"constant\"\nshear_thinning = true\ncross_k = 0.7\n");
@@ -161,6 +161,9 @@ TEST(ToToml, VariantsReachEveryWriterBranch) {
                  "offset_um = 33.3\n");
   const cycle::Problem a = ParseProblem(text, "variant.toml", kDataDir);
   ExpectSameProblem(a, ParseProblem(ToToml(a), "w.toml", ""));
+  // Quasi-static mode needs asperity contact, so it is a variant of its own.
+  const cycle::Problem q = ParseProblem(kMinimal + "[solver]\nmode = \"quasi_static\"\n", "quasi.toml", kDataDir);
+  ExpectSameProblem(q, ParseProblem(ToToml(q), "w.toml", ""));
 
   std::string table = Replace(kMinimal, "crown_height_um = 10\n", "type = \"table\"\nfile = \"profile_table.csv\"\n");
   table = Replace(table, "[oil]\n", "[oil]\nviscosity_model = \"isoviscous\"\ndynamic_viscosity_mPa_s = 12.5\n");

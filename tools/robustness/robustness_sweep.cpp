@@ -134,11 +134,14 @@ Drawn DrawProblem(const std::string& base_text, const std::string& base_dir, uns
   const bool jfo = d.Chance(0.45);
   const bool starved = jfo && d.Chance(0.4);
   const bool liner_supply = starved && d.Chance(0.5);
-  const bool quasi_static = !two_d && d.Chance(0.08);
+  const bool quasi_static_drawn = !two_d && d.Chance(0.08);
   const std::string profile = d.Pick<std::string>({"parabolic", "parabolic", "asymmetric", "bernstein"});
   const std::string viscosity = d.Pick<std::string>({"houpert", "houpert", "barus", "isoviscous"});
   const bool shear_thinning = d.Chance(0.25);
   const bool contact = d.Chance(0.92);
+  // Quasi-static mode needs asperity contact (a load-time rule: at a dead
+  // centre nothing else carries the ring, cycle::kQuasiStaticNeedsContact).
+  const bool quasi_static = quasi_static_drawn && contact;
   // A profile change swaps keys, and a document is valid after every edit:
   // the new type and its keys go into the text before it is parsed.
   if (profile != "parabolic") {

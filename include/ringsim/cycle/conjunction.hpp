@@ -128,6 +128,12 @@ struct ConjunctionWorkspace {
   std::vector<double> film_fraction;  ///< θ per node used for the Couette shear [-]
   std::vector<double> area_fraction;  ///< A_e/A per node [-]
   double last_h_min_m = 0.0;          ///< h_m of the last solve (0: none)
+  /// Mean-plane interference δ ≥ 0 [m]: the asperities see the separation
+  /// h − δ where the film is h (Greenwood–Tripp at λ = (h − δ)/σ, which may
+  /// be negative). 0 except when the radial balance found the load beyond
+  /// what film and asperities carry at the smallest film allowed
+  /// (radial_balance.hpp); set by it, read by every load and output below.
+  double asperity_interference_m = 0.0;
   reynolds::Reynolds1DWorkspace reynolds;
   reynolds::Jfo1DWorkspace jfo;       ///< θ and solver state when cavitation = jfo
   // 2D: h_node_m / h_face_m hold the (x, φ) film (Grid2D::Index order,
@@ -144,6 +150,12 @@ struct ConjunctionWorkspace {
 /// Solves Reynolds at film h_m and integrates the loads.
 ConjunctionLoads SolveConjunctionLoads(const ConjunctionModel& model, const ConjunctionCondition& c,
                                        double h_min_m, bool want_slope, ConjunctionWorkspace& ws);
+
+/// The asperity load alone [N/m] at film h_m with the mean-plane
+/// interference δ (2D: the mean over the ring's columns), and its slope
+/// d/dh_m in *slope_N_per_m2: no film solve.
+double AsperityLoad_N_per_m(const ConjunctionModel& model, const ConjunctionCondition& c, double h_min_m,
+                            double interference_m, double* slope_N_per_m2);
 
 /// Friction, flow and cavitation positions of the last SolveConjunctionLoads.
 /// 2D: the means over the ring's columns (friction, flow, film left, …),

@@ -17,7 +17,10 @@ struct CrankStepResult {
   double liner_temperature_K = 0.0;
   double viscosity_Pa_s = 0.0;       ///< effective viscosity at the minimum film [Pa·s]
   double h_min_m = 0.0;              ///< minimum film h_m [m]
-  double lambda = 0.0;               ///< h_m/σ, Stribeck film ratio [-]
+  double lambda = 0.0;               ///< (h_m − δ)/σ, Stribeck film ratio [-]; < 0 with interference
+  /// Mean-plane interference δ of the asperities where film and asperities
+  /// at the smallest film allowed could not carry the load (radial_balance.hpp) [m]; 0 otherwise.
+  double asperity_interference_m = 0.0;
   double applied_load_N = 0.0;       ///< (w_e + w_g)·πD: tension + gas behind the ring [N]
   double hydrodynamic_load_N = 0.0;  ///< ∫ p dA, absolute film pressure [N]
   double asperity_load_N = 0.0;      ///< W_a [N]

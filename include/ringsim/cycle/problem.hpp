@@ -73,6 +73,16 @@ struct LinerSpec {
   double temperature_bdc_K = 353.15;   ///< liner temperature at BDC [K]; linear in z between
 };
 
+/// Why quasi-static mode needs asperity contact: at a dead centre U = 0,
+/// and with no squeeze term the film's pressure lies between the two edge
+/// gas pressures, so it carries less than the gas behind the ring plus the
+/// tension; nothing else could balance the ring there.
+inline constexpr const char* kQuasiStaticNeedsContact =
+    "mode = \"quasi_static\" needs asperity contact ([contact] model other than \"none\"): with no "
+    "squeeze term and U = 0 at the dead centres the film carries less than the ring's load there "
+    "(its pressure stays between the edge gas pressures), so no radial balance exists; use mode = "
+    "\"transient\" or a contact model";
+
 struct CycleOptions {
   double crank_step_deg = 0.5;         ///< crank-angle step [°], divides 720
   bool squeeze = true;                 ///< transient (squeeze) or quasi-static balance

@@ -3,7 +3,9 @@
 //   w_e + w_g = W_h(h_m) + W_a(h_m)   (per unit circumferential length),
 // with the squeeze term implicit in time. Safeguarded Newton in ln h_m with
 // the analytic load slope, falling back to geometric bisection of the
-// bracket whenever a step leaves it.
+// bracket whenever a step leaves it. Where even the thinnest film does not
+// carry the load, the asperities' mean planes may interfere down to λ = −3
+// (BalanceSummary::interference_m) before the balance reports failure.
 #include "ringsim/cycle/conjunction.hpp"
 
 namespace ringsim::cycle {
@@ -15,6 +17,11 @@ struct BalanceSummary {
   int iterations = 0;              ///< Newton/bisection iterations
   int reynolds_solves = 0;         ///< conjunction solves spent
   int fallbacks = 0;               ///< film solves repeated from a cold start (issue 9 guard)
+  /// Mean-plane interference δ [m]: > 0 when the load exceeded what film and
+  /// asperities carry at the thinnest film solved (h_min_m, then that floor),
+  /// and the asperities carry the rest at the separation h_min_m − δ
+  /// (Greenwood–Tripp down to λ = −3). The workspace keeps it for the outputs.
+  double interference_m = 0.0;
   ConjunctionLoads loads;          ///< loads at the returned h_m
   std::string message;             ///< why it stopped, when not converged
 };
