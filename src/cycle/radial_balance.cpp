@@ -8,6 +8,7 @@
 
 #include "ringsim/common/input_error.hpp"
 
+#include "conjunction2d.hpp"
 #include "reynolds_input.hpp"
 #include "ringsim/reynolds/film_balance.hpp"
 
@@ -44,14 +45,32 @@ bool SolveCombined(const ConjunctionModel& model, const ConjunctionCondition& c,
   // Warm start moved along dp/dh_m of the last solve, as SolveConjunctionLoads.
   const double p_cav = model.problem().reynolds.cavitation_pressure_Pa;
   const double dh = h - ws.last_h_min_m;
-  if (ws.last_h_min_m > 0.0 && std::abs(dh) <= 0.25 * ws.last_h_min_m)
-    reynolds::PredictUniformShift(dh, p_cav, ws.reynolds);
-  const auto r = reynolds::SolveReynoldsWithLoad(g, model.oil(), model.problem().reynolds, in,
-                                                 ws.h_node_m, ws.h_face_m, h, bal, ws.reynolds);
-  if (!r.applicable) return false;
-  s.reynolds_solves += r.evaluations;
-  ws.last_h_min_m = r.h_min_m;
-  if (!r.converged) return false;
+  const bool predict = ws.last_h_min_m > 0.0 && std::abs(dh) <= 0.25 * ws.last_h_min_m;
+  reynolds::FilmLoadResult r;
+  if (model.problem().reynolds.cavitation == reynolds::Cavitation::kJfo) {
+    // JFO, flooded inlet only: a starved inlet's film fraction 2h_s/h
+    // depends on h_m (SolveConjunctionLoads), which the bordered Newton
+    // iteration does not carry.
+    const bool flooded = !(c.supply_film_m > 0.0) || std::abs(c.sliding_m_s) <= kDeadCentreSpeed_m_s;
+    if (!flooded || !ws.jfo.warm) return false;
+    if (predict) reynolds::JfoPredictUniformShift(dh, p_cav, ws.reynolds, ws.jfo);
+    r = reynolds::SolveJfo1DWithLoad(g, model.oil(), model.problem().reynolds, reynolds::Jfo1DInput{in, 1.0},
+                                     ws.h_node_m, ws.h_face_m, h, bal, ws.reynolds, ws.jfo);
+    if (!r.applicable) return false;
+    s.reynolds_solves += r.evaluations;
+    // Given up: the workspace is as on entry (predicted), so the separate
+    // iteration goes on as without this attempt (its predictor is spent).
+    if (!r.converged) return false;
+    ws.last_h_min_m = r.h_min_m;
+  } else {
+    if (predict) reynolds::PredictUniformShift(dh, p_cav, ws.reynolds);
+    r = reynolds::SolveReynoldsWithLoad(g, model.oil(), model.problem().reynolds, in, ws.h_node_m,
+                                        ws.h_face_m, h, bal, ws.reynolds);
+    if (!r.applicable) return false;
+    s.reynolds_solves += r.evaluations;
+    ws.last_h_min_m = r.h_min_m;
+    if (!r.converged) return false;
+  }
   s.converged = true;
   s.h_min_m = r.h_min_m;
   s.relative_residual = r.relative_residual;

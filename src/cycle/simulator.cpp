@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "conjunction2d.hpp"
 #include "ringsim/common/input_error.hpp"
 #include "ringsim/cycle/conjunction.hpp"
 #include "ringsim/cycle/elastic_coupling.hpp"
@@ -57,16 +58,22 @@ class StepHistory {
  public:
   explicit StepHistory(int nodes) {
     for (auto& p : p_) p.assign(nodes, 0.0);
+    for (auto& t : theta_) t.assign(nodes, 0.0);
   }
-  void Push(double h_min_m, const std::vector<double>& p_Pa) {
+  /// theta_or_empty: JFO's film fraction per node, or empty (Swift–Stieber).
+  void Push(double h_min_m, const std::vector<double>& p_Pa, const std::vector<double>& theta_or_empty) {
     if (p_Pa.size() != p_[0].size()) {  // no 1D film solved: nothing to extrapolate
       count_ = 0;
       return;
     }
     std::rotate(p_.rbegin(), p_.rbegin() + 1, p_.rend());  // oldest becomes newest, no allocation
     std::copy(p_Pa.begin(), p_Pa.end(), p_[0].begin());
+    std::rotate(theta_.rbegin(), theta_.rbegin() + 1, theta_.rend());
+    const bool theta = theta_or_empty.size() == p_Pa.size();
+    if (theta) std::copy(theta_or_empty.begin(), theta_or_empty.end(), theta_[0].begin());
     h_ = {h_min_m, h_[0], h_[1]};
     count_ = std::min(count_ + 1, 3);
+    theta_count_ = theta ? std::min(theta_count_ + 1, 3) : 0;
   }
   /// The extrapolated h_m alone (JFO keeps its own p–θ warm start); 0 as
   /// Extrapolate.
@@ -91,11 +98,34 @@ class StepHistory {
       p_Pa[i] = std::max(p_cav_Pa, w0 * p_[0][i] + w1 * p_[1][i] + w2 * p_[2][i]);
     return h;
   }
+  /// JFO's mixed unknown extrapolated as Extrapolate does p: on the nodes
+  /// full in `full` (the last step's set) p (≥ p_cav), on the cavitated
+  /// ones θ (within [0, 1]); the set itself is kept (the solver switches
+  /// what the new step needs). Returns the h_m they belong to, 0 as
+  /// Extrapolate (then nothing is written).
+  double ExtrapolateJfo(double p_cav_Pa, const std::vector<char>& full, std::vector<double>& p_Pa,
+                        std::vector<double>& theta) const {
+    if (count_ < 2 || theta_count_ < count_ || p_Pa.size() != p_[0].size() ||
+        theta.size() != p_Pa.size() || full.size() != p_Pa.size())
+      return 0.0;
+    const bool quadratic = count_ == 3;
+    const double w0 = quadratic ? 3.0 : 2.0, w1 = quadratic ? -3.0 : -1.0, w2 = quadratic ? 1.0 : 0.0;
+    const double h = w0 * h_[0] + w1 * h_[1] + w2 * h_[2];
+    if (!(h >= 0.5 * h_[0] && h <= 2.0 * h_[0])) return 0.0;
+    const int n = static_cast<int>(p_Pa.size());
+    for (int i = 1; i + 1 < n; ++i) {
+      if (full[i])
+        p_Pa[i] = std::max(p_cav_Pa, w0 * p_[0][i] + w1 * p_[1][i] + w2 * p_[2][i]);
+      else
+        theta[i] = std::clamp(w0 * theta_[0][i] + w1 * theta_[1][i] + w2 * theta_[2][i], 0.0, 1.0);
+    }
+    return h;
+  }
 
  private:
-  std::array<std::vector<double>, 3> p_;
+  std::array<std::vector<double>, 3> p_, theta_;
   std::array<double, 3> h_{};
-  int count_ = 0;
+  int count_ = 0, theta_count_ = 0;
 };
 
 }  // namespace
@@ -203,8 +233,19 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       // (StepHistory). The pressures then belong to that h_m, which tells
       // the solver's dp/dh_m predictor there is nothing to shift.
       if (extrapolate_film) {
-        const double h_x = history.ExtrapolateFilm();
-        if (h_x > 0.0) guess = h_x;
+        // With the bordered JFO iteration (flooded inlet) p–θ is extrapolated
+        // with h_m, as the LCP pressures above; the separate iteration takes
+        // h_m alone.
+        const bool flooded = !(c.supply_film_m > 0.0) || std::abs(c.sliding_m_s) <= kDeadCentreSpeed_m_s;
+        const double h_x = flooded && ws.jfo.warm && !elastic
+                               ? history.ExtrapolateJfo(problem.reynolds.cavitation_pressure_Pa, ws.jfo.full,
+                                                        ws.reynolds.p_Pa, ws.jfo.theta)
+                               : 0.0;
+        if (h_x > 0.0) guess = ws.last_h_min_m = h_x;
+        else {
+          const double h_f = history.ExtrapolateFilm();
+          if (h_f > 0.0) guess = h_f;
+        }
       }
       if (extrapolate && ws.reynolds.warm) {
         const double h_x = history.Extrapolate(problem.reynolds.cavitation_pressure_Pa, ws.reynolds.p_Pa);
@@ -314,7 +355,8 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
 
       prev.h_before_m = prev.h_min_m;
       prev.h_min_m = bal.h_min_m;
-      if (extrapolate || extrapolate_film) history.Push(bal.h_min_m, ws.reynolds.p_Pa);
+      if (extrapolate || extrapolate_film)
+        history.Push(bal.h_min_m, ws.reynolds.p_Pa, extrapolate_film ? ws.jfo.theta : std::vector<double>{});
       // Squeeze history: the oil content ρh, or ρθh with the film fraction
       // transported by JFO (SPEC §5), which makes reformation mass-conserving.
       OilContentPerNode(model, ws, prev.rho_h_kg_m2);

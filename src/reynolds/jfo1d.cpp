@@ -8,6 +8,7 @@
 
 #include "assembly.hpp"
 #include "ringsim/common/input_error.hpp"
+#include "ringsim/reynolds/film_balance.hpp"
 #include "tridiagonal.hpp"
 
 namespace ringsim::reynolds {
@@ -323,12 +324,13 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   return s;
 }
 
-double JfoLoadSensitivity(const Grid1D& g, const Jfo1DInput& input, Reynolds1DWorkspace& ws,
-                          Jfo1DWorkspace& jws) {
-  // Differentiating R(p, θ, h) = 0 for a uniform shift of h on the converged
-  // set: J dz/dh = −∂R/∂h with ∂k/∂h = 3k/h, ∂(u ρh θ)/∂h = u ρ θ and the
-  // squeeze Δx ρ θ/Δt (ρ, η held).
-  const Reynolds1DInput& in = input.film;
+namespace {
+
+/// ∂R_i/∂h_m for a uniform shift of the film at the current (p, θ) and set,
+/// ρ and η held: ∂k/∂h = 3k/h, ∂(u ρh θ)/∂h = u ρ θ on each face and the
+/// squeeze Δx ρ θ/Δt on each node (differentiating the rows of AssembleJfo).
+void FilmShiftDerivative(const Grid1D& g, const Reynolds1DInput& in, const Reynolds1DWorkspace& ws,
+                         const Jfo1DWorkspace& jws, std::vector<double>& out) {
   const int n = g.nodes();
   const double dx = g.dx_m, inv_dx = 1.0 / dx;
   const double u = in.entrainment_m_s;
@@ -341,8 +343,25 @@ double JfoLoadSensitivity(const Grid1D& g, const Jfo1DInput& input, Reynolds1DWo
     const double dk = 0.125 * (ws.rho_over_eta[f] + ws.rho_over_eta[f + 1]) * h * h;  // 3k/h
     return u * rho_f * th[Upwind(f, u)] - dk * (p[f + 1] - p[f]) * inv_dx;
   };
+  double q_left = dq(0);
+  for (int i = 1; i + 1 < n; ++i) {
+    const double q_right = dq(i);
+    out[i] = q_right - q_left + sq * ws.rho_kg_m3[i] * th[i];
+    q_left = q_right;
+  }
+}
+
+}  // namespace
+
+double JfoLoadSensitivity(const Grid1D& g, const Jfo1DInput& input, Reynolds1DWorkspace& ws,
+                          Jfo1DWorkspace& jws) {
+  // Differentiating R(p, θ, h) = 0 for a uniform shift of h on the converged
+  // set: J dz/dh = −∂R/∂h (FilmShiftDerivative).
+  const int n = g.nodes();
+  const double dx = g.dx_m;
+  const auto& p = ws.p_Pa;
   std::vector<double>& src = jws.dz_dh;  // ∂R/∂h, then overwritten by the solution
-  for (int i = 1; i + 1 < n; ++i) src[i] = dq(i) - dq(i - 1) + sq * ws.rho_kg_m3[i] * th[i];
+  FilmShiftDerivative(g, input.film, ws, jws, src);
   // Same mixed system as a Newton step, with nothing pinned.
   for (int i = 1; i + 1 < n; ++i) {
     jws.t_lower[i] = i > 1 ? (jws.full[i - 1] ? jws.jp_l[i] : jws.jt_l[i]) : 0.0;
@@ -393,6 +412,167 @@ JfoMassBalance ComputeJfoMassBalance(const Grid1D& g, const Jfo1DInput& input,
   const double ref = std::max({std::abs(b.inflow_kg_m_s), std::abs(b.outflow_kg_m_s), std::abs(acc), 1e-300});
   b.relative_error = std::abs(b.inflow_kg_m_s - b.outflow_kg_m_s - acc) / ref;
   return b;
+}
+
+namespace {
+
+/// Trapezoid ∫ (p − p_ref) dx on the uniform node grid (as the conjunction's
+/// load integral).
+double FilmLoad(const Grid1D& g, const std::vector<double>& p, double p_ref) {
+  const int n = g.nodes();
+  double sum = 0.5 * ((p[0] - p_ref) + (p[n - 1] - p_ref));
+  for (int i = 1; i + 1 < n; ++i) sum += p[i] - p_ref;
+  return sum * g.dx_m;
+}
+
+/// The bordered step: with J the mixed p–θ Jacobian of the current set,
+/// J δ0 = −R (pinned variables moved to their bounds, LoadStep) and
+/// J y = −∂R/∂h_m (pinned variables held) in one Thomas pass; δ0 → jws.dz,
+/// y → jws.dz_dh. Returns the load change of δ0 and of y per unit δh,
+/// trapezoid weights (edge pressures fixed).
+void BorderedStep(const Grid1D& g, const Reynolds1DInput& in, double p_cav, Reynolds1DWorkspace& ws,
+                  Jfo1DWorkspace& jws, double* dW0, double* dW_dh) {
+  const int n = g.nodes();
+  LoadStep(n, p_cav, ws, jws, jws.residual);
+  std::vector<double>& column = ws.b_rhs;
+  FilmShiftDerivative(g, in, ws, jws, column);
+  for (int i = 1; i + 1 < n; ++i) column[i] = -column[i];
+  detail::SolveTridiagonal2(jws.t_lower, jws.t_diag, jws.t_upper, jws.t_rhs, column, 1, n - 2, jws.dz,
+                            jws.dz_dh);
+  jws.dz_dh[0] = jws.dz_dh[n - 1] = 0.0;
+  double w0 = 0.0, wh = 0.0;
+  for (int i = 1; i + 1 < n; ++i) {
+    if (jws.full[i]) {
+      w0 += jws.dz[i];
+      wh += jws.dz_dh[i];
+    } else {
+      w0 += jws.p_pin[i] - ws.p_Pa[i];
+    }
+  }
+  *dW0 = w0 * g.dx_m;
+  *dW_dh = wh * g.dx_m;
+}
+
+}  // namespace
+
+FilmLoadResult SolveJfo1DWithLoad(const Grid1D& g, const lubricant::Lubricant& oil,
+                                  const ReynoldsOptions& opt, const Jfo1DInput& input,
+                                  std::vector<double>& h_node, std::vector<double>& h_face,
+                                  double h_guess_m, const FilmLoadBalance& bal,
+                                  Reynolds1DWorkspace& ws, Jfo1DWorkspace& jws) {
+  FilmLoadResult r;
+  const Reynolds1DInput& in = input.film;
+  const int n = g.nodes();
+  if (opt.cavitation != Cavitation::kJfo || oil.spec().shear_thinning || bal.asperity == nullptr ||
+      !(bal.applied_N_per_m > 0.0) || input.inlet_film_fraction < 1.0 || !jws.warm ||
+      static_cast<int>(jws.theta.size()) != n || static_cast<int>(ws.p_Pa.size()) != n) {
+    r.applicable = false;
+    return r;
+  }
+  if (static_cast<int>(h_node.size()) != n || static_cast<int>(h_face.size()) != n - 1 ||
+      in.h_node_m.data() != h_node.data() || in.h_face_m.data() != h_face.data() ||
+      (in.dt_s > 0.0 && static_cast<int>(in.rho_h_old_kg_m2.size()) != n))
+    throw SolverError("SolveJfo1DWithLoad: film arrays do not match the grid");
+  jws.entry_p = ws.p_Pa;
+  jws.entry_theta = jws.theta;
+  jws.entry_full = jws.full;
+  const double p_cav = opt.cavitation_pressure_Pa;
+  const double u = in.entrainment_m_s;
+  // Edges as SolveJfo1D: the gas pressures, floored at p_cav.
+  const double p_first = std::max(in.p_combustion_Pa, p_cav), p_last = std::max(in.p_crankcase_Pa, p_cav);
+  ws.p_Pa[0] = p_first;
+  ws.p_Pa[n - 1] = p_last;
+  jws.full[0] = jws.full[n - 1] = 1;
+  SetEdgeFilmFractions(n, u, 1.0, jws);
+  UpdatePinnedPressures(n, u, /*starved=*/false, p_first, p_cav, jws);  // flooded: all at p_cav
+  const lubricant::IsothermalOil iso = oil.AtTemperature(in.temperature_K);
+  detail::UpdateThinning(oil, in, ws);  // factor 1 (no shear thinning): independent of h
+  detail::BeginProperties(oil, iso, ws);
+  const double tol = std::max(opt.tolerance, 1e-11);
+  const double applied = bal.applied_N_per_m;
+  double h = std::clamp(h_guess_m, bal.min_film_m, bal.max_film_m);
+  double slope = NAN;
+  for (int it = 0; it < bal.max_iterations; ++it) {
+    for (int i = 0; i < n; ++i) h_node[i] = h + bal.s_node_m[i];
+    for (int f = 0; f + 1 < n; ++f) h_face[f] = h + bal.s_face_m[f];
+    detail::UpdateProperties(iso, ws);
+    AssembleJfo(g, in, ws, jws);
+    ++r.evaluations;
+    // Natural residuals and the all-at-once switching rule of SolveJfo1D.
+    const double scale = PressureScale(in, p_cav, ws.p_Pa);
+    double r_max = 0.0;
+    int switches = 0, active = 0;
+    for (int i = 1; i + 1 < n; ++i) {
+      bool violated = false;
+      if (jws.full[i]) {
+        r_max = std::max(r_max, std::abs(jws.residual[i]) / (jws.jp_d[i] * scale));
+        violated = ws.p_Pa[i] - jws.p_pin[i] < -tol * scale;
+      } else {
+        const double d = jws.jt_d[i];
+        if (d > 0.0) r_max = std::max(r_max, std::abs(jws.residual[i]) / d);
+        violated = jws.theta[i] > 1.0 + tol;
+      }
+      if (violated) {
+        ++switches;
+        jws.full[i] = !jws.full[i];
+      }
+      active += jws.full[i] ? 0 : 1;
+    }
+    const double film = FilmLoad(g, ws.p_Pa, 0.0);
+    double w_a, dw_a;
+    bal.asperity(bal.asperity_context, h, &w_a, &dw_a);
+    const double residual = film + w_a - applied;
+    r.h_min_m = h;
+    r.film_N_per_m = film;
+    r.asperity_N_per_m = w_a;
+    r.relative_residual = std::abs(residual) / applied;
+    r.reynolds.iterations = it;
+    r.reynolds.active_nodes = active;
+    r.reynolds.change = r_max;
+    if (!std::isfinite(r_max) || !std::isfinite(residual) ||
+        !(detail::MaxAbsPressure(ws.p_Pa) <= detail::kDivergedPressure_Pa))
+      break;
+    if (it > 0 && switches == 0 && r_max <= tol && r.relative_residual <= bal.load_tolerance) {
+      for (int i = 0; i < n; ++i) ws.cavitated[i] = (i > 0 && i + 1 < n && !jws.full[i]) ? 1 : 0;
+      r.film_gauge_N_per_m = FilmLoad(g, ws.p_Pa, p_cav);
+      r.slope_N_per_m2 = slope;
+      r.reynolds.converged = true;
+      r.converged = true;
+      jws.warm = ws.warm = true;
+      ws.dp_dh_valid = false;
+      jws.dz_dh_valid = true;  // y of the last step, on the converged set
+      return r;
+    }
+    // Bordered Newton step (film_balance.hpp): δz = δ0 + y δh, and the load
+    // row W + δW0 + (dW/dh) δh + W_a + W_a' δh = applied gives δh.
+    double dW0, dW_dh;
+    BorderedStep(g, in, p_cav, ws, jws, &dW0, &dW_dh);
+    slope = dW_dh + dw_a;
+    if (!std::isfinite(slope) || !(slope < 0.0)) break;  // not a decreasing load: fall back
+    // δh limited to a factor of 4 in h_m (as the separate iteration) and to the bounds.
+    double h_next = std::clamp(h - (residual + dW0) / slope, 0.25 * h, 4.0 * h);
+    h_next = std::clamp(h_next, bal.min_film_m, bal.max_film_m);
+    const double dh = h_next - h;
+    for (int i = 1; i + 1 < n; ++i) {
+      const double dz = jws.dz[i] + jws.dz_dh[i] * dh;
+      if (jws.full[i]) {
+        ws.p_Pa[i] += dz;
+        jws.theta[i] = 1.0;
+      } else {
+        ws.p_Pa[i] = jws.p_pin[i];
+        jws.theta[i] += dz;
+      }
+    }
+    SetEdgeFilmFractions(n, u, 1.0, jws);
+    if (h_next == h && (h == bal.min_film_m || h == bal.max_film_m) && it > 0) break;  // on a bound
+    h = h_next;
+  }
+  // Given up: back to the entry state for the separate iteration.
+  ws.p_Pa = jws.entry_p;
+  jws.theta = jws.entry_theta;
+  jws.full = jws.entry_full;
+  jws.dz_dh_valid = false;
+  return r;
 }
 
 }  // namespace ringsim::reynolds

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "ringsim/reynolds/film_balance.hpp"
 #include "ringsim/reynolds/jfo1d.hpp"
 #include "ringsim/reynolds/reynolds1d.hpp"
 #include "reynolds_test_util.hpp"
@@ -239,6 +240,113 @@ TEST(ReynoldsJfo, StarvedInletCarriesLessLoadAndConservesTheSupply) {
   }
   EXPECT_LT(last, 0.8 * flooded);
   EXPECT_GT(last, 0.05 * flooded);
+}
+
+// The bordered JFO iteration (film_balance.hpp) against the separate one:
+// a ring film of the seed's piezoviscous oil in a transient step whose
+// applied load is the film load of SolveJfo1D at h_star (no asperities).
+// Started warm from the solve at 1.04 h_star, it must find h_star, the same
+// p–θ field and set, and a closed mass balance.
+void NoAsperities(const void*, double, double* load, double* slope) { *load = *slope = 0.0; }
+
+TEST(ReynoldsJfo, BorderedLoadIterationFindsTheSeparateSolution) {
+  const lubricant::Lubricant oil{lubricant::OilSpec{}};  // Houpert, Dowson–Higginson (seed oil)
+  constexpr double h_star = 0.8e-6, T = 380.0;
+  const Film shape(kB, 300, RingFilm(0.0));  // s(x): the profile above h_m
+  auto input_at = [&](double h, std::vector<double>& node, std::vector<double>& face,
+                      const std::vector<double>& rho_h_old) {
+    for (size_t i = 0; i < node.size(); ++i) node[i] = h + shape.node[i];
+    for (size_t f = 0; f < face.size(); ++f) face[f] = h + shape.face[f];
+    Jfo1DInput in;
+    in.film.h_node_m = node;
+    in.film.h_face_m = face;
+    in.film.entrainment_m_s = 4.0;
+    in.film.sliding_m_s = 8.0;
+    in.film.p_combustion_Pa = 2e5;
+    in.film.p_crankcase_Pa = kAmbient;
+    in.film.temperature_K = T;
+    in.film.dt_s = 5e-5;
+    in.film.rho_h_old_kg_m2 = rho_h_old;
+    return in;
+  };
+  const int n = shape.grid.nodes();
+  std::vector<double> old(n), node(n), face(n - 1);
+  for (int i = 0; i < n; ++i) old[i] = 840.0 * (h_star + 1.02 * shape.node[i]);  // a slightly wider gap before
+  const auto opt = Options(kAmbient, Cavitation::kJfo);
+  // Reference: SolveJfo1D at h_star.
+  Reynolds1DWorkspace ref;
+  Jfo1DWorkspace jref;
+  ASSERT_TRUE(SolveJfo1D(shape.grid, oil, opt, input_at(h_star, node, face, old), ref, jref).converged);
+  const double applied = Load(shape.grid, ref.p_Pa, 0.0);
+  // Warm start at 1.04 h_star, then the bordered iteration.
+  Reynolds1DWorkspace ws;
+  Jfo1DWorkspace jws;
+  ASSERT_TRUE(SolveJfo1D(shape.grid, oil, opt, input_at(1.04 * h_star, node, face, old), ws, jws).converged);
+  FilmLoadBalance bal;
+  bal.s_node_m = shape.node;
+  bal.s_face_m = shape.face;
+  bal.applied_N_per_m = applied;
+  bal.min_film_m = 1e-8;
+  bal.max_film_m = 1e-4;
+  bal.load_tolerance = 1e-10;
+  bal.asperity = &NoAsperities;
+  const Jfo1DInput in = input_at(1.04 * h_star, node, face, old);
+  const auto r = SolveJfo1DWithLoad(shape.grid, oil, opt, in, node, face, 1.04 * h_star, bal, ws, jws);
+  ASSERT_TRUE(r.applicable);
+  ASSERT_TRUE(r.converged) << r.evaluations;
+  std::printf("bordered JFO: h_m/h* - 1 = %.2e after %d evaluations, %d cavitated\n", r.h_min_m / h_star - 1.0,
+              r.evaluations, r.reynolds.active_nodes);
+  EXPECT_REL_NEAR(r.h_min_m, h_star, 1e-8);
+  EXPECT_REL_NEAR(r.film_N_per_m, applied, 1e-10);
+  EXPECT_GT(r.reynolds.active_nodes, 0);
+  double p_max = 0.0;
+  for (int i = 0; i < n; ++i) p_max = std::max(p_max, ref.p_Pa[i]);
+  for (int i = 1; i + 1 < n; ++i) {
+    EXPECT_EQ(jws.full[i], jref.full[i]) << i;
+    EXPECT_TOL_NEAR(ws.p_Pa[i], ref.p_Pa[i], 0.0, 1e-7 * p_max) << i;
+    EXPECT_TOL_NEAR(jws.theta[i], jref.theta[i], 0.0, 1e-7) << i;
+  }
+  EXPECT_LT(ComputeJfoMassBalance(shape.grid, in, ws, jws).relative_error, 1e-6);
+  // The slope of the last step is the converged sensitivity's, to the
+  // step's size.
+  const double slope = JfoLoadSensitivity(shape.grid, in, ws, jws);
+  EXPECT_REL_NEAR(r.slope_N_per_m2, slope, 1e-3);
+}
+
+TEST(ReynoldsJfo, BorderedLoadIterationThatGivesUpLeavesTheStartUnchanged) {
+  const auto oil = IsoviscousOil();
+  const Film f(kB, 200, RingFilm(1e-6));
+  Reynolds1DWorkspace ws;
+  Jfo1DWorkspace jws;
+  const auto opt = Options(kAmbient, Cavitation::kJfo);
+  ASSERT_TRUE(SolveJfo1D(f.grid, oil, opt, Jfo1DInput{f.Input(3.0, kAmbient)}, ws, jws).converged);
+  const std::vector<double> p0 = ws.p_Pa, theta0 = jws.theta;
+  const std::vector<char> full0 = jws.full;
+  std::vector<double> node(f.node.size()), face(f.face.size()), s_node(f.node.size()), s_face(f.face.size());
+  for (size_t i = 0; i < node.size(); ++i) s_node[i] = f.node[i] - 1e-6;
+  for (size_t i = 0; i < face.size(); ++i) s_face[i] = f.face[i] - 1e-6;
+  FilmLoadBalance bal;
+  bal.s_node_m = s_node;
+  bal.s_face_m = s_face;
+  bal.applied_N_per_m = 10.0 * Load(f.grid, p0, 0.0);
+  bal.min_film_m = 1e-8;
+  bal.max_film_m = 1e-4;
+  bal.max_iterations = 1;  // one evaluation: cannot converge
+  bal.asperity = &NoAsperities;
+  Reynolds1DInput film = f.Input(3.0, kAmbient);
+  film.h_node_m = node;
+  film.h_face_m = face;
+  const auto r = SolveJfo1DWithLoad(f.grid, oil, opt, Jfo1DInput{film}, node, face, 1e-6, bal, ws, jws);
+  ASSERT_TRUE(r.applicable);
+  EXPECT_FALSE(r.converged);
+  EXPECT_EQ(r.evaluations, 1);
+  EXPECT_EQ(ws.p_Pa, p0);
+  EXPECT_EQ(jws.theta, theta0);
+  EXPECT_EQ(jws.full, full0);
+  EXPECT_FALSE(jws.dz_dh_valid);
+  // A starved inlet is not for this iteration.
+  const auto starved = SolveJfo1DWithLoad(f.grid, oil, opt, Jfo1DInput{film, 0.5}, node, face, 1e-6, bal, ws, jws);
+  EXPECT_FALSE(starved.applicable);
 }
 
 }  // namespace

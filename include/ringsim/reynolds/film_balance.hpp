@@ -14,6 +14,7 @@
 
 #include "ringsim/lubricant/lubricant.hpp"
 #include "ringsim/reynolds/grid.hpp"
+#include "ringsim/reynolds/jfo1d.hpp"
 #include "ringsim/reynolds/options.hpp"
 #include "ringsim/reynolds/reynolds1d.hpp"
 
@@ -54,5 +55,22 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& grid, const lubricant::Lubric
                                      std::vector<double>& h_node, std::vector<double>& h_face,
                                      double h_guess_m, const FilmLoadBalance& balance,
                                      Reynolds1DWorkspace& ws);
+
+/// The same bordered Newton iteration for the mass-conserving JFO film
+/// (jfo1d.hpp): unknowns the mixed p–θ field and h_m, the active set
+/// switched by SolveJfo1D's primal–dual rule, converged when SolveJfo1D
+/// would accept the film (no switch, mass residual within tolerance) and
+/// the load balances. Flooded inlet only (a starved inlet's θ depends on
+/// h_m) and warm only (jws from an earlier solve); applicable = false
+/// otherwise. Not converged within its iterations (a set that keeps
+/// switching, a non-decreasing load, a bound): ws and jws are restored to
+/// their state on entry, so the caller's separate iteration on h_m starts
+/// exactly where it would have without this attempt. Converged: jws.dz_dh
+/// holds d(p, θ)/dh_m of the last step (for JfoPredictUniformShift).
+FilmLoadResult SolveJfo1DWithLoad(const Grid1D& grid, const lubricant::Lubricant& oil,
+                                  const ReynoldsOptions& options, const Jfo1DInput& input,
+                                  std::vector<double>& h_node, std::vector<double>& h_face,
+                                  double h_guess_m, const FilmLoadBalance& balance,
+                                  Reynolds1DWorkspace& ws, Jfo1DWorkspace& jws);
 
 }  // namespace ringsim::reynolds

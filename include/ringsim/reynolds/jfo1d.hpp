@@ -56,6 +56,10 @@ struct Jfo1DWorkspace {
   std::vector<double> dz_dh;
   bool dz_dh_valid = false;
   int restarts = 0;               ///< cold restarts of the last solve (diagnostic)
+  /// State on entry of SolveJfo1DWithLoad (film_balance.hpp), restored
+  /// when that iteration gives up.
+  std::vector<double> entry_p, entry_theta;
+  std::vector<char> entry_full;
 };
 
 /// Solves the JFO problem. p, ρ, η, the conductances and the Couette fluxes
