@@ -502,7 +502,9 @@ FilmLoadResult SolveJfo1DWithLoad(const Grid1D& g, const lubricant::Lubricant& o
     const double scale = PressureScale(in, p_cav, ws.p_Pa);
     double r_max = 0.0;
     int switches = 0, active = 0;
+    bool diverged = false;  // a NaN, or pressures on their way to an overflow (issue 9)
     for (int i = 1; i + 1 < n; ++i) {
+      diverged |= !(std::abs(ws.p_Pa[i]) <= detail::kDivergedPressure_Pa);
       bool violated = false;
       if (jws.full[i]) {
         r_max = std::max(r_max, std::abs(jws.residual[i]) / (jws.jp_d[i] * scale));
@@ -529,9 +531,7 @@ FilmLoadResult SolveJfo1DWithLoad(const Grid1D& g, const lubricant::Lubricant& o
     r.reynolds.iterations = it;
     r.reynolds.active_nodes = active;
     r.reynolds.change = r_max;
-    if (!std::isfinite(r_max) || !std::isfinite(residual) ||
-        !(detail::MaxAbsPressure(ws.p_Pa) <= detail::kDivergedPressure_Pa))
-      break;
+    if (diverged || !std::isfinite(r_max) || !std::isfinite(residual)) break;  // edges: finite inputs
     if (it > 0 && switches == 0 && r_max <= tol && r.relative_residual <= bal.load_tolerance) {
       for (int i = 0; i < n; ++i) ws.cavitated[i] = (i > 0 && i + 1 < n && !jws.full[i]) ? 1 : 0;
       r.film_gauge_N_per_m = FilmLoad(g, ws.p_Pa, p_cav);
