@@ -38,6 +38,73 @@ void SetEdgeFilmFractions(int n, double u, double inlet, Jfo1DWorkspace& jws) {
   }
 }
 
+/// Arrays of one JFO assembly (AssembleJfoRows), as restrict pointers.
+struct JfoRowArrays {
+  const double* __restrict p;
+  const double* __restrict th;
+  const double* __restrict rho;
+  const double* __restrict dm;    // d(ρ/η)/dp
+  const double* __restrict drho;  // dρ/dp
+  const double* __restrict k;     // face conductances
+  const double* __restrict couette;
+  const double* __restrict a;     // u (ρh)_face
+  const double* __restrict h_face;
+  const double* __restrict h_node;
+  const double* __restrict rho_h_old;
+  double* __restrict residual;
+  double* __restrict residual_copy;
+  double* __restrict jp_l;
+  double* __restrict jp_d;
+  double* __restrict jp_u;
+  double* __restrict a_diag;
+  double* __restrict jt_l;
+  double* __restrict jt_d;
+  double* __restrict jt_u;
+};
+
+/// The rows of AssembleJfo with the flow direction and the squeeze term
+/// fixed at compile time: the upwind θ of a face is then a shifted array
+/// (no per-node branch) and the loop vectorises, with the same arithmetic
+/// in the same order as one generic loop.
+template <bool kForward, bool kSqueeze>
+void AssembleJfoRows(int n, double inv_dx, double u, double sq, const JfoRowArrays& r) {
+  for (int i = 1; i + 1 < n; ++i) {
+    const double km = r.k[i - 1], kp = r.k[i];
+    const double qm = r.couette[i - 1] - km * (r.p[i] - r.p[i - 1]) * inv_dx;
+    const double qp = r.couette[i] - kp * (r.p[i + 1] - r.p[i]) * inv_dx;
+    double R = qp - qm;
+    if constexpr (kSqueeze) R += sq * (r.rho[i] * r.th[i] * r.h_node[i] - r.rho_h_old[i]);
+    r.residual[i] = R;
+    r.residual_copy[i] = R;
+    // ∂R/∂p, with the pressure dependence of ρ/η (faces) and ρ (Couette,
+    // squeeze) as in assembly.cpp.
+    const double hm = r.h_face[i - 1], hp = r.h_face[i];
+    const double cm = hm * hm * hm / 24.0, cp = hp * hp * hp / 24.0;
+    const double gm = (r.p[i] - r.p[i - 1]) * inv_dx, gp = (r.p[i] - r.p[i + 1]) * inv_dx;
+    const double tm = kForward ? r.th[i - 1] : r.th[i];  // upwind θ of faces i−½, i+½
+    const double tp = kForward ? r.th[i] : r.th[i + 1];
+    r.jp_l[i] = -km * inv_dx + r.dm[i - 1] * cm * gm - 0.5 * u * r.drho[i - 1] * hm * tm;
+    r.jp_u[i] = -kp * inv_dx + r.dm[i + 1] * cp * gp + 0.5 * u * r.drho[i + 1] * hp * tp;
+    double dpd = (km + kp) * inv_dx + r.dm[i] * (cm * gm + cp * gp) + 0.5 * u * r.drho[i] * (hp * tp - hm * tm);
+    if constexpr (kSqueeze) dpd += sq * r.drho[i] * r.th[i] * r.h_node[i];
+    r.jp_d[i] = dpd;
+    r.a_diag[i] = (km + kp) * inv_dx;
+    // ∂R/∂θ: Couette of the face downstream of the upwind node, squeeze.
+    double tl = 0.0, td = 0.0, tu = 0.0;
+    if constexpr (kForward) {
+      td += r.a[i];
+      tl -= r.a[i - 1];
+    } else {
+      tu += r.a[i];
+      td -= r.a[i - 1];
+    }
+    if constexpr (kSqueeze) td += sq * r.rho[i] * r.h_node[i];
+    r.jt_l[i] = tl;
+    r.jt_d[i] = td;
+    r.jt_u[i] = tu;
+  }
+}
+
 /// Fluxes, residuals and both Jacobian blocks at the current (p, θ). The
 /// rows are the Swift–Stieber rows of assembly.cpp with the Couette flux of
 /// each face multiplied by the upwind θ and the squeeze content ρθh.
@@ -48,9 +115,6 @@ void AssembleJfo(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWorkspace
   const double u = in.entrainment_m_s;
   const double* rho = ws.rho_kg_m3.data();
   const double* m = ws.rho_over_eta.data();
-  const double* dm = ws.d_rho_over_eta_dp.data();
-  const double* drho = ws.drho_dp.data();
-  const double* p = ws.p_Pa.data();
   const double* th = jws.theta.data();
   for (int f = 0; f + 1 < n; ++f) {
     const double h = in.h_face_m[f];
@@ -60,41 +124,30 @@ void AssembleJfo(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWorkspace
   }
   const bool squeeze = in.dt_s > 0.0;
   const double sq = squeeze ? dx / in.dt_s : 0.0;
-  const bool forward = u >= 0.0;
-  for (int i = 1; i + 1 < n; ++i) {
-    const double km = ws.k_face[i - 1], kp = ws.k_face[i];
-    const double qm = ws.couette_face[i - 1] - km * (p[i] - p[i - 1]) * inv_dx;
-    const double qp = ws.couette_face[i] - kp * (p[i + 1] - p[i]) * inv_dx;
-    double R = qp - qm;
-    if (squeeze) R += sq * (rho[i] * th[i] * in.h_node_m[i] - in.rho_h_old_kg_m2[i]);
-    jws.residual[i] = R;
-    ws.residual[i] = R;
-    // ∂R/∂p, with the pressure dependence of ρ/η (faces) and ρ (Couette,
-    // squeeze) as in assembly.cpp.
-    const double hm = in.h_face_m[i - 1], hp = in.h_face_m[i];
-    const double cm = hm * hm * hm / 24.0, cp = hp * hp * hp / 24.0;
-    const double gm = (p[i] - p[i - 1]) * inv_dx, gp = (p[i] - p[i + 1]) * inv_dx;
-    const double tm = th[Upwind(i - 1, u)], tp = th[Upwind(i, u)];
-    jws.jp_l[i] = -km * inv_dx + dm[i - 1] * cm * gm - 0.5 * u * drho[i - 1] * hm * tm;
-    jws.jp_u[i] = -kp * inv_dx + dm[i + 1] * cp * gp + 0.5 * u * drho[i + 1] * hp * tp;
-    double dpd = (km + kp) * inv_dx + dm[i] * (cm * gm + cp * gp) + 0.5 * u * drho[i] * (hp * tp - hm * tm);
-    if (squeeze) dpd += sq * drho[i] * th[i] * in.h_node_m[i];
-    jws.jp_d[i] = dpd;
-    ws.a_diag[i] = (km + kp) * inv_dx;
-    // ∂R/∂θ: Couette of the face downstream of the upwind node, squeeze.
-    double tl = 0.0, td = 0.0, tu = 0.0;
-    if (forward) {
-      td += jws.a_face[i];
-      tl -= jws.a_face[i - 1];
-    } else {
-      tu += jws.a_face[i];
-      td -= jws.a_face[i - 1];
-    }
-    if (squeeze) td += sq * rho[i] * in.h_node_m[i];
-    jws.jt_l[i] = tl;
-    jws.jt_d[i] = td;
-    jws.jt_u[i] = tu;
-  }
+  const JfoRowArrays r{ws.p_Pa.data(),
+                       th,
+                       rho,
+                       ws.d_rho_over_eta_dp.data(),
+                       ws.drho_dp.data(),
+                       ws.k_face.data(),
+                       ws.couette_face.data(),
+                       jws.a_face.data(),
+                       in.h_face_m.data(),
+                       in.h_node_m.data(),
+                       squeeze ? in.rho_h_old_kg_m2.data() : nullptr,
+                       jws.residual.data(),
+                       ws.residual.data(),
+                       jws.jp_l.data(),
+                       jws.jp_d.data(),
+                       jws.jp_u.data(),
+                       ws.a_diag.data(),
+                       jws.jt_l.data(),
+                       jws.jt_d.data(),
+                       jws.jt_u.data()};
+  if (u >= 0.0)
+    squeeze ? AssembleJfoRows<true, true>(n, inv_dx, u, sq, r) : AssembleJfoRows<true, false>(n, inv_dx, u, sq, r);
+  else
+    squeeze ? AssembleJfoRows<false, true>(n, inv_dx, u, sq, r) : AssembleJfoRows<false, false>(n, inv_dx, u, sq, r);
 }
 
 /// Loads the mixed-unknown tridiagonal system of one Newton step: column j
