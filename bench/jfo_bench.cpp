@@ -1,6 +1,18 @@
 // Issue 3 target: a 1D JFO cycle costs at most 2× the 1D Swift–Stieber
 // cycle (seed engine, 0.5°, 200 nodes). Both run here so that the ratio
 // comes from one run on one machine.
+//
+// Measured (CPU time, median of --benchmark_repetitions=3, Release, the 2
+// shared cores, load average 3.7–4.0, two runs of this file at 21:14 UTC,
+// 2026-12-14):
+//   200 nodes: Swift–Stieber 75.2 / 101 ms, JFO 107 / 121 ms: 1.42 / 1.20×
+//   800 nodes: Swift–Stieber 349 / 354 ms,  JFO 607 / 560 ms: 1.74 / 1.58×
+// Both models now solve film and h_m in one bordered Newton iteration
+// (docs/theory.md, "Film and load in one Newton iteration"); JFO makes 2.80
+// film evaluations per crank step against Swift–Stieber's 2.36. Before
+// (JFO solved to convergence at each h_m of the radial balance, 2.08
+// solves of ≈ 2.6 evaluations plus a load-slope solve per step) the ratio
+// was 2.24–2.34.
 #include <benchmark/benchmark.h>
 
 #include "cycle_timing.hpp"
