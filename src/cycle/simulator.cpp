@@ -75,8 +75,9 @@ class StepHistory {
     count_ = std::min(count_ + 1, 3);
     theta_count_ = theta ? std::min(theta_count_ + 1, 3) : 0;
   }
-  /// The extrapolated h_m alone (JFO keeps its own p–θ warm start); 0 as
-  /// Extrapolate.
+  /// The extrapolated h_m alone (JFO where ExtrapolateJfo does not apply:
+  /// its p–θ field then follows through the solver's uniform-shift
+  /// predictor); 0 as Extrapolate.
   double ExtrapolateFilm() const {
     if (count_ < 2) return 0.0;
     const double h = count_ == 3 ? 3.0 * h_[0] - 3.0 * h_[1] + h_[2] : 2.0 * h_[0] - h_[1];
@@ -168,8 +169,9 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
   // it keeps the plain warm start (and JFO its own θ history). The 2D film
   // keeps its own warm start too (StepHistory holds one slice).
   const bool extrapolate = !jfo && problem.reynolds.method == reynolds::Method::kLcp && !model.two_d();
-  // JFO in 1D: only h_m is extrapolated; the p–θ field follows it through
-  // the solver's own uniform-shift predictor (JfoPredictUniformShift).
+  // JFO in 1D: h_m with p–θ (ExtrapolateJfo) where the bordered iteration
+  // applies (rigid ring, flooded inlet); otherwise h_m alone, the p–θ field
+  // following it through the solver's uniform-shift predictor.
   const bool extrapolate_film = jfo && !model.two_d();
   StepHistory history(model.grid().nodes());
   double content_start = TotalOilContent_kg(model, prev.rho_h_kg_m2);  // before the current cycle

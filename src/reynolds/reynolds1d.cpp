@@ -509,7 +509,7 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
   FilmLoadResult r;
   const int n = g.nodes();
   // Swift–Stieber only: the JFO film (jfo1d.hpp) has its own unknowns (θ)
-  // and inputs, and goes through the separate iteration on h_m.
+  // and inputs, and its own bordered iteration (SolveJfo1DWithLoad).
   if (opt.method != Method::kLcp || opt.cavitation != Cavitation::kSwiftStieber ||
       oil.spec().shear_thinning || bal.asperity == nullptr ||
       !(bal.applied_N_per_m > 0.0)) {
