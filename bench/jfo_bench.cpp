@@ -3,10 +3,11 @@
 // comes from one run on one machine.
 //
 // Measured (CPU time, median of --benchmark_repetitions=3, Release, the 2
-// shared cores, load average 3.7–4.0, two runs of this file at 21:14 UTC,
-// 2026-12-14):
-//   200 nodes: Swift–Stieber 75.2 / 101 ms, JFO 107 / 121 ms: 1.42 / 1.20×
-//   800 nodes: Swift–Stieber 349 / 354 ms,  JFO 607 / 560 ms: 1.74 / 1.58×
+// shared cores, load average 3.7–4.1, three runs at 21:14–21:17 UTC,
+// 2026-12-14; the 800-node case in the first two):
+//   200 nodes: Swift–Stieber 75.2 / 101 / 93.9 ms, JFO 107 / 121 / 124 ms:
+//              1.42 / 1.20 / 1.32×
+//   800 nodes: Swift–Stieber 349 / 354 ms, JFO 607 / 560 ms: 1.74 / 1.58×
 // Both models now solve film and h_m in one bordered Newton iteration
 // (docs/theory.md, "Film and load in one Newton iteration"); JFO makes 2.80
 // film evaluations per crank step against Swift–Stieber's 2.36. Before
