@@ -8,6 +8,7 @@
 
 #include "assembly.hpp"
 #include "ringsim/common/input_error.hpp"
+#include "ringsim/reynolds/film_balance.hpp"
 #include "tridiagonal.hpp"
 
 namespace ringsim::reynolds {
@@ -37,6 +38,73 @@ void SetEdgeFilmFractions(int n, double u, double inlet, Jfo1DWorkspace& jws) {
   }
 }
 
+/// Arrays of one JFO assembly (AssembleJfoRows), as restrict pointers.
+struct JfoRowArrays {
+  const double* __restrict p;
+  const double* __restrict th;
+  const double* __restrict rho;
+  const double* __restrict dm;    // d(ρ/η)/dp
+  const double* __restrict drho;  // dρ/dp
+  const double* __restrict k;     // face conductances
+  const double* __restrict couette;
+  const double* __restrict a;     // u (ρh)_face
+  const double* __restrict h_face;
+  const double* __restrict h_node;
+  const double* __restrict rho_h_old;
+  double* __restrict residual;
+  double* __restrict residual_copy;
+  double* __restrict jp_l;
+  double* __restrict jp_d;
+  double* __restrict jp_u;
+  double* __restrict a_diag;
+  double* __restrict jt_l;
+  double* __restrict jt_d;
+  double* __restrict jt_u;
+};
+
+/// The rows of AssembleJfo with the flow direction and the squeeze term
+/// fixed at compile time: the upwind θ of a face is then a shifted array
+/// (no per-node branch) and the loop vectorises, with the same arithmetic
+/// in the same order as one generic loop.
+template <bool kForward, bool kSqueeze>
+void AssembleJfoRows(int n, double inv_dx, double u, double sq, const JfoRowArrays& r) {
+  for (int i = 1; i + 1 < n; ++i) {
+    const double km = r.k[i - 1], kp = r.k[i];
+    const double qm = r.couette[i - 1] - km * (r.p[i] - r.p[i - 1]) * inv_dx;
+    const double qp = r.couette[i] - kp * (r.p[i + 1] - r.p[i]) * inv_dx;
+    double R = qp - qm;
+    if constexpr (kSqueeze) R += sq * (r.rho[i] * r.th[i] * r.h_node[i] - r.rho_h_old[i]);
+    r.residual[i] = R;
+    r.residual_copy[i] = R;
+    // ∂R/∂p, with the pressure dependence of ρ/η (faces) and ρ (Couette,
+    // squeeze) as in assembly.cpp.
+    const double hm = r.h_face[i - 1], hp = r.h_face[i];
+    const double cm = hm * hm * hm / 24.0, cp = hp * hp * hp / 24.0;
+    const double gm = (r.p[i] - r.p[i - 1]) * inv_dx, gp = (r.p[i] - r.p[i + 1]) * inv_dx;
+    const double tm = kForward ? r.th[i - 1] : r.th[i];  // upwind θ of faces i−½, i+½
+    const double tp = kForward ? r.th[i] : r.th[i + 1];
+    r.jp_l[i] = -km * inv_dx + r.dm[i - 1] * cm * gm - 0.5 * u * r.drho[i - 1] * hm * tm;
+    r.jp_u[i] = -kp * inv_dx + r.dm[i + 1] * cp * gp + 0.5 * u * r.drho[i + 1] * hp * tp;
+    double dpd = (km + kp) * inv_dx + r.dm[i] * (cm * gm + cp * gp) + 0.5 * u * r.drho[i] * (hp * tp - hm * tm);
+    if constexpr (kSqueeze) dpd += sq * r.drho[i] * r.th[i] * r.h_node[i];
+    r.jp_d[i] = dpd;
+    r.a_diag[i] = (km + kp) * inv_dx;
+    // ∂R/∂θ: Couette of the face downstream of the upwind node, squeeze.
+    double tl = 0.0, td = 0.0, tu = 0.0;
+    if constexpr (kForward) {
+      td += r.a[i];
+      tl -= r.a[i - 1];
+    } else {
+      tu += r.a[i];
+      td -= r.a[i - 1];
+    }
+    if constexpr (kSqueeze) td += sq * r.rho[i] * r.h_node[i];
+    r.jt_l[i] = tl;
+    r.jt_d[i] = td;
+    r.jt_u[i] = tu;
+  }
+}
+
 /// Fluxes, residuals and both Jacobian blocks at the current (p, θ). The
 /// rows are the Swift–Stieber rows of assembly.cpp with the Couette flux of
 /// each face multiplied by the upwind θ and the squeeze content ρθh.
@@ -47,9 +115,6 @@ void AssembleJfo(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWorkspace
   const double u = in.entrainment_m_s;
   const double* rho = ws.rho_kg_m3.data();
   const double* m = ws.rho_over_eta.data();
-  const double* dm = ws.d_rho_over_eta_dp.data();
-  const double* drho = ws.drho_dp.data();
-  const double* p = ws.p_Pa.data();
   const double* th = jws.theta.data();
   for (int f = 0; f + 1 < n; ++f) {
     const double h = in.h_face_m[f];
@@ -59,41 +124,30 @@ void AssembleJfo(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWorkspace
   }
   const bool squeeze = in.dt_s > 0.0;
   const double sq = squeeze ? dx / in.dt_s : 0.0;
-  const bool forward = u >= 0.0;
-  for (int i = 1; i + 1 < n; ++i) {
-    const double km = ws.k_face[i - 1], kp = ws.k_face[i];
-    const double qm = ws.couette_face[i - 1] - km * (p[i] - p[i - 1]) * inv_dx;
-    const double qp = ws.couette_face[i] - kp * (p[i + 1] - p[i]) * inv_dx;
-    double R = qp - qm;
-    if (squeeze) R += sq * (rho[i] * th[i] * in.h_node_m[i] - in.rho_h_old_kg_m2[i]);
-    jws.residual[i] = R;
-    ws.residual[i] = R;
-    // ∂R/∂p, with the pressure dependence of ρ/η (faces) and ρ (Couette,
-    // squeeze) as in assembly.cpp.
-    const double hm = in.h_face_m[i - 1], hp = in.h_face_m[i];
-    const double cm = hm * hm * hm / 24.0, cp = hp * hp * hp / 24.0;
-    const double gm = (p[i] - p[i - 1]) * inv_dx, gp = (p[i] - p[i + 1]) * inv_dx;
-    const double tm = th[Upwind(i - 1, u)], tp = th[Upwind(i, u)];
-    jws.jp_l[i] = -km * inv_dx + dm[i - 1] * cm * gm - 0.5 * u * drho[i - 1] * hm * tm;
-    jws.jp_u[i] = -kp * inv_dx + dm[i + 1] * cp * gp + 0.5 * u * drho[i + 1] * hp * tp;
-    double dpd = (km + kp) * inv_dx + dm[i] * (cm * gm + cp * gp) + 0.5 * u * drho[i] * (hp * tp - hm * tm);
-    if (squeeze) dpd += sq * drho[i] * th[i] * in.h_node_m[i];
-    jws.jp_d[i] = dpd;
-    ws.a_diag[i] = (km + kp) * inv_dx;
-    // ∂R/∂θ: Couette of the face downstream of the upwind node, squeeze.
-    double tl = 0.0, td = 0.0, tu = 0.0;
-    if (forward) {
-      td += jws.a_face[i];
-      tl -= jws.a_face[i - 1];
-    } else {
-      tu += jws.a_face[i];
-      td -= jws.a_face[i - 1];
-    }
-    if (squeeze) td += sq * rho[i] * in.h_node_m[i];
-    jws.jt_l[i] = tl;
-    jws.jt_d[i] = td;
-    jws.jt_u[i] = tu;
-  }
+  const JfoRowArrays r{ws.p_Pa.data(),
+                       th,
+                       rho,
+                       ws.d_rho_over_eta_dp.data(),
+                       ws.drho_dp.data(),
+                       ws.k_face.data(),
+                       ws.couette_face.data(),
+                       jws.a_face.data(),
+                       in.h_face_m.data(),
+                       in.h_node_m.data(),
+                       squeeze ? in.rho_h_old_kg_m2.data() : nullptr,
+                       jws.residual.data(),
+                       ws.residual.data(),
+                       jws.jp_l.data(),
+                       jws.jp_d.data(),
+                       jws.jp_u.data(),
+                       ws.a_diag.data(),
+                       jws.jt_l.data(),
+                       jws.jt_d.data(),
+                       jws.jt_u.data()};
+  if (u >= 0.0)
+    squeeze ? AssembleJfoRows<true, true>(n, inv_dx, u, sq, r) : AssembleJfoRows<true, false>(n, inv_dx, u, sq, r);
+  else
+    squeeze ? AssembleJfoRows<false, true>(n, inv_dx, u, sq, r) : AssembleJfoRows<false, false>(n, inv_dx, u, sq, r);
 }
 
 /// Loads the mixed-unknown tridiagonal system of one Newton step: column j
@@ -323,12 +377,13 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   return s;
 }
 
-double JfoLoadSensitivity(const Grid1D& g, const Jfo1DInput& input, Reynolds1DWorkspace& ws,
-                          Jfo1DWorkspace& jws) {
-  // Differentiating R(p, θ, h) = 0 for a uniform shift of h on the converged
-  // set: J dz/dh = −∂R/∂h with ∂k/∂h = 3k/h, ∂(u ρh θ)/∂h = u ρ θ and the
-  // squeeze Δx ρ θ/Δt (ρ, η held).
-  const Reynolds1DInput& in = input.film;
+namespace {
+
+/// ∂R_i/∂h_m for a uniform shift of the film at the current (p, θ) and set,
+/// ρ and η held: ∂k/∂h = 3k/h, ∂(u ρh θ)/∂h = u ρ θ on each face and the
+/// squeeze Δx ρ θ/Δt on each node (differentiating the rows of AssembleJfo).
+void FilmShiftDerivative(const Grid1D& g, const Reynolds1DInput& in, const Reynolds1DWorkspace& ws,
+                         const Jfo1DWorkspace& jws, std::vector<double>& out) {
   const int n = g.nodes();
   const double dx = g.dx_m, inv_dx = 1.0 / dx;
   const double u = in.entrainment_m_s;
@@ -341,8 +396,25 @@ double JfoLoadSensitivity(const Grid1D& g, const Jfo1DInput& input, Reynolds1DWo
     const double dk = 0.125 * (ws.rho_over_eta[f] + ws.rho_over_eta[f + 1]) * h * h;  // 3k/h
     return u * rho_f * th[Upwind(f, u)] - dk * (p[f + 1] - p[f]) * inv_dx;
   };
+  double q_left = dq(0);
+  for (int i = 1; i + 1 < n; ++i) {
+    const double q_right = dq(i);
+    out[i] = q_right - q_left + sq * ws.rho_kg_m3[i] * th[i];
+    q_left = q_right;
+  }
+}
+
+}  // namespace
+
+double JfoLoadSensitivity(const Grid1D& g, const Jfo1DInput& input, Reynolds1DWorkspace& ws,
+                          Jfo1DWorkspace& jws) {
+  // Differentiating R(p, θ, h) = 0 for a uniform shift of h on the converged
+  // set: J dz/dh = −∂R/∂h (FilmShiftDerivative).
+  const int n = g.nodes();
+  const double dx = g.dx_m;
+  const auto& p = ws.p_Pa;
   std::vector<double>& src = jws.dz_dh;  // ∂R/∂h, then overwritten by the solution
-  for (int i = 1; i + 1 < n; ++i) src[i] = dq(i) - dq(i - 1) + sq * ws.rho_kg_m3[i] * th[i];
+  FilmShiftDerivative(g, input.film, ws, jws, src);
   // Same mixed system as a Newton step, with nothing pinned.
   for (int i = 1; i + 1 < n; ++i) {
     jws.t_lower[i] = i > 1 ? (jws.full[i - 1] ? jws.jp_l[i] : jws.jt_l[i]) : 0.0;
@@ -393,6 +465,167 @@ JfoMassBalance ComputeJfoMassBalance(const Grid1D& g, const Jfo1DInput& input,
   const double ref = std::max({std::abs(b.inflow_kg_m_s), std::abs(b.outflow_kg_m_s), std::abs(acc), 1e-300});
   b.relative_error = std::abs(b.inflow_kg_m_s - b.outflow_kg_m_s - acc) / ref;
   return b;
+}
+
+namespace {
+
+/// Trapezoid ∫ (p − p_ref) dx on the uniform node grid (as the conjunction's
+/// load integral).
+double FilmLoad(const Grid1D& g, const std::vector<double>& p, double p_ref) {
+  const int n = g.nodes();
+  double sum = 0.5 * ((p[0] - p_ref) + (p[n - 1] - p_ref));
+  for (int i = 1; i + 1 < n; ++i) sum += p[i] - p_ref;
+  return sum * g.dx_m;
+}
+
+/// The bordered step: with J the mixed p–θ Jacobian of the current set,
+/// J δ0 = −R (pinned variables moved to their bounds, LoadStep) and
+/// J y = −∂R/∂h_m (pinned variables held) in one Thomas pass; δ0 → jws.dz,
+/// y → jws.dz_dh. Returns the load change of δ0 and of y per unit δh,
+/// trapezoid weights (edge pressures fixed).
+void BorderedStep(const Grid1D& g, const Reynolds1DInput& in, double p_cav, Reynolds1DWorkspace& ws,
+                  Jfo1DWorkspace& jws, double* dW0, double* dW_dh) {
+  const int n = g.nodes();
+  LoadStep(n, p_cav, ws, jws, jws.residual);
+  std::vector<double>& column = ws.b_rhs;
+  FilmShiftDerivative(g, in, ws, jws, column);
+  for (int i = 1; i + 1 < n; ++i) column[i] = -column[i];
+  detail::SolveTridiagonal2(jws.t_lower, jws.t_diag, jws.t_upper, jws.t_rhs, column, 1, n - 2, jws.dz,
+                            jws.dz_dh);
+  jws.dz_dh[0] = jws.dz_dh[n - 1] = 0.0;
+  double w0 = 0.0, wh = 0.0;
+  for (int i = 1; i + 1 < n; ++i) {
+    if (jws.full[i]) {
+      w0 += jws.dz[i];
+      wh += jws.dz_dh[i];
+    } else {
+      w0 += jws.p_pin[i] - ws.p_Pa[i];
+    }
+  }
+  *dW0 = w0 * g.dx_m;
+  *dW_dh = wh * g.dx_m;
+}
+
+}  // namespace
+
+FilmLoadResult SolveJfo1DWithLoad(const Grid1D& g, const lubricant::Lubricant& oil,
+                                  const ReynoldsOptions& opt, const Jfo1DInput& input,
+                                  std::vector<double>& h_node, std::vector<double>& h_face,
+                                  double h_guess_m, const FilmLoadBalance& bal,
+                                  Reynolds1DWorkspace& ws, Jfo1DWorkspace& jws) {
+  FilmLoadResult r;
+  const Reynolds1DInput& in = input.film;
+  const int n = g.nodes();
+  if (opt.cavitation != Cavitation::kJfo || oil.spec().shear_thinning || bal.asperity == nullptr ||
+      !(bal.applied_N_per_m > 0.0) || input.inlet_film_fraction < 1.0 || !jws.warm ||
+      static_cast<int>(jws.theta.size()) != n || static_cast<int>(ws.p_Pa.size()) != n) {
+    r.applicable = false;
+    return r;
+  }
+  if (static_cast<int>(h_node.size()) != n || static_cast<int>(h_face.size()) != n - 1 ||
+      in.h_node_m.data() != h_node.data() || in.h_face_m.data() != h_face.data() ||
+      (in.dt_s > 0.0 && static_cast<int>(in.rho_h_old_kg_m2.size()) != n))
+    throw SolverError("SolveJfo1DWithLoad: film arrays do not match the grid");
+  jws.entry_p = ws.p_Pa;
+  jws.entry_theta = jws.theta;
+  jws.entry_full = jws.full;
+  const double p_cav = opt.cavitation_pressure_Pa;
+  const double u = in.entrainment_m_s;
+  // Edges as SolveJfo1D: the gas pressures, floored at p_cav.
+  const double p_first = std::max(in.p_combustion_Pa, p_cav), p_last = std::max(in.p_crankcase_Pa, p_cav);
+  ws.p_Pa[0] = p_first;
+  ws.p_Pa[n - 1] = p_last;
+  jws.full[0] = jws.full[n - 1] = 1;
+  SetEdgeFilmFractions(n, u, 1.0, jws);
+  UpdatePinnedPressures(n, u, /*starved=*/false, p_first, p_cav, jws);  // flooded: all at p_cav
+  const lubricant::IsothermalOil iso = oil.AtTemperature(in.temperature_K);
+  detail::UpdateThinning(oil, in, ws);  // factor 1 (no shear thinning): independent of h
+  detail::BeginProperties(oil, iso, ws);
+  const double tol = std::max(opt.tolerance, 1e-11);
+  const double applied = bal.applied_N_per_m;
+  double h = std::clamp(h_guess_m, bal.min_film_m, bal.max_film_m);
+  double slope = NAN;
+  for (int it = 0; it < bal.max_iterations; ++it) {
+    for (int i = 0; i < n; ++i) h_node[i] = h + bal.s_node_m[i];
+    for (int f = 0; f + 1 < n; ++f) h_face[f] = h + bal.s_face_m[f];
+    detail::UpdateProperties(iso, ws);
+    AssembleJfo(g, in, ws, jws);
+    ++r.evaluations;
+    // Natural residuals and the all-at-once switching rule of SolveJfo1D.
+    const double scale = PressureScale(in, p_cav, ws.p_Pa);
+    double r_max = 0.0;
+    int switches = 0, active = 0;
+    bool diverged = false;  // a NaN, or pressures on their way to an overflow (issue 9)
+    for (int i = 1; i + 1 < n; ++i) {
+      diverged |= !(std::abs(ws.p_Pa[i]) <= detail::kDivergedPressure_Pa);
+      bool violated = false;
+      if (jws.full[i]) {
+        r_max = std::max(r_max, std::abs(jws.residual[i]) / (jws.jp_d[i] * scale));
+        violated = ws.p_Pa[i] - jws.p_pin[i] < -tol * scale;
+      } else {
+        const double d = jws.jt_d[i];
+        if (d > 0.0) r_max = std::max(r_max, std::abs(jws.residual[i]) / d);
+        violated = jws.theta[i] > 1.0 + tol;
+      }
+      if (violated) {
+        ++switches;
+        jws.full[i] = !jws.full[i];
+      }
+      active += jws.full[i] ? 0 : 1;
+    }
+    const double film = FilmLoad(g, ws.p_Pa, 0.0);
+    double w_a, dw_a;
+    bal.asperity(bal.asperity_context, h, &w_a, &dw_a);
+    const double residual = film + w_a - applied;
+    r.h_min_m = h;
+    r.film_N_per_m = film;
+    r.asperity_N_per_m = w_a;
+    r.relative_residual = std::abs(residual) / applied;
+    r.reynolds.iterations = it;
+    r.reynolds.active_nodes = active;
+    r.reynolds.change = r_max;
+    if (diverged || !std::isfinite(r_max) || !std::isfinite(residual)) break;  // edges: finite inputs
+    if (it > 0 && switches == 0 && r_max <= tol && r.relative_residual <= bal.load_tolerance) {
+      for (int i = 0; i < n; ++i) ws.cavitated[i] = (i > 0 && i + 1 < n && !jws.full[i]) ? 1 : 0;
+      r.film_gauge_N_per_m = FilmLoad(g, ws.p_Pa, p_cav);
+      r.slope_N_per_m2 = slope;
+      r.reynolds.converged = true;
+      r.converged = true;
+      jws.warm = ws.warm = true;
+      ws.dp_dh_valid = false;
+      jws.dz_dh_valid = true;  // y of the last step, on the converged set
+      return r;
+    }
+    // Bordered Newton step (film_balance.hpp): δz = δ0 + y δh, and the load
+    // row W + δW0 + (dW/dh) δh + W_a + W_a' δh = applied gives δh.
+    double dW0, dW_dh;
+    BorderedStep(g, in, p_cav, ws, jws, &dW0, &dW_dh);
+    slope = dW_dh + dw_a;
+    if (!std::isfinite(slope) || !(slope < 0.0)) break;  // not a decreasing load: fall back
+    // δh limited to a factor of 4 in h_m (as the separate iteration) and to the bounds.
+    double h_next = std::clamp(h - (residual + dW0) / slope, 0.25 * h, 4.0 * h);
+    h_next = std::clamp(h_next, bal.min_film_m, bal.max_film_m);
+    const double dh = h_next - h;
+    for (int i = 1; i + 1 < n; ++i) {
+      const double dz = jws.dz[i] + jws.dz_dh[i] * dh;
+      if (jws.full[i]) {
+        ws.p_Pa[i] += dz;
+        jws.theta[i] = 1.0;
+      } else {
+        ws.p_Pa[i] = jws.p_pin[i];
+        jws.theta[i] += dz;
+      }
+    }
+    SetEdgeFilmFractions(n, u, 1.0, jws);
+    if (h_next == h && (h == bal.min_film_m || h == bal.max_film_m) && it > 0) break;  // on a bound
+    h = h_next;
+  }
+  // Given up: back to the entry state for the separate iteration.
+  ws.p_Pa = jws.entry_p;
+  jws.theta = jws.entry_theta;
+  jws.full = jws.entry_full;
+  jws.dz_dh_valid = false;
+  return r;
 }
 
 }  // namespace ringsim::reynolds
