@@ -128,18 +128,43 @@ void LoadStep(int n, double p_cav, const Reynolds1DWorkspace& ws, Jfo1DWorkspace
 /// Pressure of each cavitated node: p_cav, except in a starved inlet. There
 /// the gap between the leading edge and the meniscus is partly filled with
 /// the gas of that edge, so the cavitated block that touches the upstream
-/// edge, and the first full node after it (the meniscus may move past it),
-/// sit at the edge pressure p_in (≥ p_cav) instead: the edge gas then
-/// pushes no oil in, and the oil enters only with the supply film.
+/// edge sits at the edge pressure p_in (≥ p_cav) instead: the edge gas then
+/// pushes no oil in, and the oil enters only with the supply film. A full
+/// node touching that gas (the meniscus, which may move past it) is pinned
+/// at p_in as well: liquid below the pressure of the gas beside it gives way.
+///
+/// The gas keeps p_in when a liquid bridge cuts a pocket of it off from the
+/// edge (squeeze or a converging gap fills one node of the block first):
+/// the trapped gas does not fall to the cavity pressure p_cav because a
+/// node upstream filled. Re-pinning such a pocket at p_cav (the rule up to
+/// issue 9) made the discrete problem set-dependent with no fixed point:
+/// as gas at p_in the bridge node is over-filled (θ > 1), as liquid between
+/// p_in and a pocket at p_cav it drains below p_in, and the active set
+/// cycled (robustness sweep, docs/reliability.md). With both neighbours
+/// at p_in the two states agree (θ > 1 as gas ⟺ p > p_in as liquid, the
+/// same excess of oil), so the switching has a fixed point. jws.inlet_gas
+/// carries the flags through the iterations of one solve; a node leaves the
+/// gas when it fills.
 void UpdatePinnedPressures(int n, double u, bool starved, double p_in, double p_cav,
                            Jfo1DWorkspace& jws) {
   std::fill(jws.p_pin.begin(), jws.p_pin.end(), p_cav);
   if (!starved) return;
   const int dir = u >= 0.0 ? 1 : -1;
   const int first = dir > 0 ? 1 : n - 2, end = dir > 0 ? n - 1 : 0;
-  int i = first;
-  for (; i != end && !jws.full[i]; i += dir) jws.p_pin[i] = p_in;
-  if (i != end) jws.p_pin[i] = p_in;
+  for (int i = first; i != end && !jws.full[i]; i += dir) jws.inlet_gas[i] = 1;
+  for (int i = 1; i + 1 < n; ++i)
+    if (jws.full[i]) jws.inlet_gas[i] = 0;
+  // A cavity that touches the gas is part of it (the edge gas floods it): a
+  // face between gas at p_in and a cavity at p_cav would carry a pressure-
+  // driven flux k (p_in − p_cav)/Δx of liquid between two gas-filled cells.
+  for (int i = 2; i + 1 < n; ++i)
+    if (!jws.full[i] && jws.inlet_gas[i - 1]) jws.inlet_gas[i] = 1;
+  for (int i = n - 3; i >= 1; --i)
+    if (!jws.full[i] && jws.inlet_gas[i + 1]) jws.inlet_gas[i] = 1;
+  for (int i = 1; i + 1 < n; ++i) {
+    const bool beside_gas = jws.inlet_gas[i - 1] || jws.inlet_gas[i + 1];
+    if (jws.inlet_gas[i] || (jws.full[i] && (beside_gas || i == first))) jws.p_pin[i] = p_in;
+  }
 }
 
 /// Cold start: the Swift–Stieber solution fixes p and the cavitated set;
@@ -166,6 +191,7 @@ void Jfo1DWorkspace::Resize(int nodes) {
     v->assign(nodes, 0.0);
   a_face.assign(nodes - 1, 0.0);
   full.assign(nodes, 1);
+  inlet_gas.assign(nodes, 0);
   warm = false;
   dz_dh_valid = false;
 }
@@ -183,6 +209,8 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   const double p_cav = opt.cavitation_pressure_Pa;
   const double u = in.entrainment_m_s;
   if (!jws.warm) ColdStart(g, oil, opt, input, ws, jws);
+  // The inlet gas of this solve starts as the block touching the edge.
+  std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
   // An edge gas pressure below p_cav would drain a cavitated neighbour
   // below θ = 0 (the gas cannot pull the film below the cavity pressure):
   // the edge then acts at p_cav (docs/theory.md).
@@ -222,6 +250,7 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   for (int it = 0; it < limit; ++it) {
     if (it == kRestartAfter && jws.restarts == 0) {
       ColdStart(g, oil, opt, input, ws, jws);
+      std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
       ws.p_Pa[0] = p_first;
       ws.p_Pa[n - 1] = p_last;
       SetEdgeFilmFractions(n, u, input.inlet_film_fraction, jws);
