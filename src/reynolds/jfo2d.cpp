@@ -90,23 +90,60 @@ void SetEdgeFilmFractions(const Grid2D& g, const Jfo2DInput& in, Jfo2DWorkspace&
   }
 }
 
-/// Pinned pressures (jfo1d.cpp UpdatePinnedPressures, per column): p_cav,
-/// except in a starved column, where the cavitated block touching the
-/// upstream edge and the first full node after it sit at that edge's gas
-/// pressure (the gas pushes no oil in; only the supply film enters).
+/// Pinned pressures (jfo1d.cpp UpdatePinnedPressures): p_cav, except for
+/// the starved inlet's edge gas, which sits at that edge's pressure p_in
+/// (the gas pushes no oil in; only the supply film enters), and for the
+/// full nodes that touch it. The gas is the cavitated block touching a
+/// starved column's upstream edge, a pocket of it that a liquid bridge has
+/// cut off since (it keeps p_in: re-pinning it at p_cav made the switching
+/// cycle, docs/reliability.md), and every cavity that touches it in x or φ
+/// (one gas region: a face between gas at p_in and a cavity at p_cav would
+/// carry a pressure-driven flux of liquid between two gas-filled cells).
+/// jws.inlet_gas carries the flags through the iterations of one solve.
 void UpdatePinnedPressures(const Grid2D& g, const Jfo2DInput& in, const EdgePressures& e, double p_cav,
                            Jfo2DWorkspace& jws) {
   std::fill(jws.p_pin.begin(), jws.p_pin.end(), p_cav);
   if (in.inlet_film_fraction.empty()) return;
-  const int nx = g.nx();
+  const int nx = g.nx(), nphi = g.nphi();
   const bool forward = in.film.entrainment_m_s >= 0.0;
   const double p_in = forward ? e.first : e.last;
   const int dir = forward ? 1 : -1, first = forward ? 1 : nx - 2, end = forward ? nx - 1 : 0;
-  for (int j = 0; j < g.nphi(); ++j) {
+  auto& gas = jws.inlet_gas;
+  for (int j = 0; j < nphi; ++j) {
     if (g.gap_column[j] || !(in.inlet_film_fraction[j] < 1.0)) continue;
-    int i = first;
-    for (; i != end && !jws.full[g.Index(i, j)]; i += dir) jws.p_pin[g.Index(i, j)] = p_in;
-    if (i != end) jws.p_pin[g.Index(i, j)] = p_in;
+    for (int i = first; i != end && !jws.full[g.Index(i, j)]; i += dir) gas[g.Index(i, j)] = 1;
+  }
+  auto interior = [&](int i, int j) { return i >= 1 && i + 1 < nx && !g.gap_column[j]; };
+  for (int j = 0; j < nphi; ++j)
+    for (int i = 1; i + 1 < nx; ++i)
+      if (jws.full[g.Index(i, j)]) gas[g.Index(i, j)] = 0;
+  // Flood the cavities that touch the gas: sweeps in ±x and ±φ until none
+  // joins (a few sweeps: the gas is a band along the inlet edge).
+  auto join = [&](int i, int j, int i2, int j2) {
+    const int k = g.Index(i, j);
+    if (gas[k] || jws.full[k] || !interior(i2, j2) || !gas[g.Index(i2, j2)]) return false;
+    gas[k] = 1;
+    return true;
+  };
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (int j = 0; j < nphi; ++j) {
+      if (g.gap_column[j]) continue;
+      const int js = (j + nphi - 1) % nphi, jn = (j + 1) % nphi;
+      for (int i = 1; i + 1 < nx; ++i) grew |= join(i, j, i - 1, j) | join(i, j, i, js) | join(i, j, i, jn);
+      for (int i = nx - 2; i >= 1; --i) grew |= join(i, j, i + 1, j);
+    }
+  }
+  for (int j = 0; j < nphi; ++j) {
+    if (g.gap_column[j]) continue;
+    const int js = (j + nphi - 1) % nphi, jn = (j + 1) % nphi;
+    const bool starved = in.inlet_film_fraction[j] < 1.0;
+    for (int i = 1; i + 1 < nx; ++i) {
+      const int k = g.Index(i, j);
+      auto gas_at = [&](int i2, int j2) { return interior(i2, j2) && gas[g.Index(i2, j2)]; };
+      const bool beside_gas = gas_at(i - 1, j) || gas_at(i + 1, j) || gas_at(i, js) || gas_at(i, jn);
+      if (gas[k] || (jws.full[k] && (beside_gas || (starved && i == first)))) jws.p_pin[k] = p_in;
+    }
   }
 }
 
@@ -197,6 +234,7 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
   const bool reversed = J.u_m_s * in.entrainment_m_s < 0.0;
   if (in.entrainment_m_s != 0.0) J.u_m_s = in.entrainment_m_s;
   if (!jws.warm || !ws.warm || reversed) cold_start();
+  std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);  // this solve's gas starts at the edge
   SetBoundaries(g, edges, ws, jws);
   SetEdgeFilmFractions(g, input, jws);
 
@@ -213,6 +251,7 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
   for (int it = 0; it < limit; ++it) {
     if (it == kRestartAfter && jws.restarts == 0) {
       cold_start();
+      std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
       SetEdgeFilmFractions(g, input, jws);
       ++jws.restarts;
       refresh = true;

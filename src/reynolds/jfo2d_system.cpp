@@ -31,6 +31,7 @@ void PrepareJfo2D(const Grid2D& g, const Reynolds2DWorkspace& ws, Jfo2DWorkspace
   jws.theta.assign(g.size(), 1.0);
   jws.full.assign(g.size(), 1);
   jws.p_pin.assign(g.size(), 0.0);
+  jws.inlet_gas.assign(g.size(), 0);
   J.a_x.assign((g.nx() - 1) * g.nphi(), 0.0);
   const int nu = static_cast<int>(s.node_of.size());
   for (auto* v : {&J.residual, &J.jp_c, &J.jp_w, &J.jp_e, &J.jp_s, &J.jp_n, &J.jt_c, &J.jt_w, &J.jt_e, &J.a_diag,

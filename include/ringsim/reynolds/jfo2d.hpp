@@ -55,6 +55,11 @@ struct Jfo2DWorkspace {
   /// Pressure a cavitated node is pinned at [Pa]: p_cav, or in a starved
   /// column's inlet the upstream edge's gas pressure.
   std::vector<double> p_pin;
+  /// 1: cavitated node that holds the starved inlet's edge gas during the
+  /// current solve (jfo1d.hpp): the block touching a starved column's
+  /// upstream edge, pockets of it cut off by a liquid bridge, and any
+  /// cavity that touches it (in x or φ), all pinned at the edge pressure.
+  std::vector<char> inlet_gas;
   int restarts = 0;             ///< cold restarts of the last solve (diagnostic)
   int slice_iterations = 0;     ///< 1D JFO iterations of the last cold start, all columns
   /// Assembly, Jacobian blocks, factorisation and scratch (jfo2d.cpp).
