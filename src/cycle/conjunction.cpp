@@ -106,14 +106,7 @@ ConjunctionLoads SolveConjunctionLoads(const ConjunctionModel& model, const Conj
       const int in_face = c.sliding_m_s < 0.0 ? n - 2 : 0;
       inlet_fraction = std::min(1.0, 2.0 * c.supply_film_m / ws.h_face_m[in_face]);
     }
-    reynolds::Jfo1DInput jin{in, inlet_fraction};
-    // The kinematics leave |U| ~ 1e-15 m/s at exactly 0° and 180°. In the
-    // quasi-static mode (no squeeze) that roundoff Couette flux is then the
-    // only θ transport, and the θ rows (∂R/∂θ ~ u ρh) are dominated by the
-    // roundoff of the pressure-driven fluxes: the set never settles
-    // (robustness sweep, docs/reliability.md). At rest the entrainment is
-    // zero, as the boundary friction's rest speed takes it.
-    if (std::abs(c.sliding_m_s) <= kDeadCentreSpeed_m_s) jin.film.entrainment_m_s = 0.0;
+    const reynolds::Jfo1DInput jin{in, inlet_fraction};
     if (predict) reynolds::JfoPredictUniformShift(dh, p_cav, ws.reynolds, ws.jfo);
     loads.reynolds = reynolds::SolveJfo1D(g, model.oil(), model.problem().reynolds, jin, ws.reynolds, ws.jfo);
     const auto& p = ws.reynolds.p_Pa;
