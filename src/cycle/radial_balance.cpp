@@ -114,6 +114,12 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
                                   ConjunctionWorkspace& ws) {
   const CycleOptions& opt = model.problem().cycle;
   BalanceSummary s;
+  // A starved inlet's trapped gas (jfo1d.hpp inlet_gas) is carried between
+  // the film solves of this balance, so that the load is one function of
+  // h_m (a return to an h_m finds the same state), and found afresh at each
+  // crank step.
+  ws.jfo.ForgetInletGas();
+  ws.jfo2d.ForgetInletGas();
   if (SolveCombined(model, c, applied_N_per_m, h_guess_m, ws, s)) return s;
   // The total load W(h) decreases monotonically with h: a residual > 0
   // means the film is too thin. The bracket [lo, hi] always holds the root.
@@ -122,6 +128,7 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
   constexpr int kMaxHalvings = 4;
   int halvings = 0;
   double h_ok = 0.0;  // the last h_m whose film solve converged (0: none yet)
+  double last_residual = 0.0;  // relative load residual of the last converged solve (0: none yet)
   for (int it = 1; it <= opt.max_balance_iterations; ++it) {
     std::string error;
     const FilmSolve solved = SolveLoadsGuarded(model, c, h, ws, s, &error);
@@ -175,7 +182,15 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
     // factor of 4 per iteration; outside the bracket, bisect geometrically.
     double next = std::sqrt(lo * hi);
     const double slope = s.loads.slope_N_per_m2;
-    if (slope < 0.0 && std::isfinite(slope)) {
+    // Newton that overshoots the root from side to side without halving the
+    // residual: the load has a kink inside the bracket (a node of a starved
+    // inlet or a cavity switching between the two films), so dW/dh_m at
+    // either end misses it, and each step lands just inside the other end
+    // (robustness sweep, docs/reliability.md). Bisect instead.
+    const double relative = residual / applied_N_per_m;
+    const bool overshoots = relative * last_residual < 0.0 && std::abs(relative) > 0.5 * std::abs(last_residual);
+    last_residual = relative;
+    if (slope < 0.0 && std::isfinite(slope) && !overshoots) {
       const double step = std::clamp(-residual / (h * slope), -std::log(4.0), std::log(4.0));
       const double newton = h * std::exp(step);
       if (newton > lo && newton < hi) next = newton;

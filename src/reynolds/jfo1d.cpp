@@ -143,8 +143,8 @@ void LoadStep(int n, double p_cav, const Reynolds1DWorkspace& ws, Jfo1DWorkspace
 /// cycled (robustness sweep, docs/reliability.md). With both neighbours
 /// at p_in the two states agree (θ > 1 as gas ⟺ p > p_in as liquid, the
 /// same excess of oil), so the switching has a fixed point. jws.inlet_gas
-/// carries the flags through the iterations of one solve; a node leaves the
-/// gas when it fills.
+/// carries the flags through the iterations (and warm starts); a node
+/// leaves the gas when it fills.
 void UpdatePinnedPressures(int n, double u, bool starved, double p_in, double p_cav,
                            Jfo1DWorkspace& jws) {
   std::fill(jws.p_pin.begin(), jws.p_pin.end(), p_cav);
@@ -209,8 +209,16 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   const double p_cav = opt.cavitation_pressure_Pa;
   const double u = in.entrainment_m_s;
   if (!jws.warm) ColdStart(g, oil, opt, input, ws, jws);
-  // The inlet gas of this solve starts as the block touching the edge.
-  std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
+  // The inlet gas is carried by a warm start like θ: the pockets the last
+  // solve left at p_in stay gas, so that the same film solved again (the
+  // radial balance returning to an h_m) gives the same state. After a cold
+  // start, a flooded solve or a flow reversal it starts as the block that
+  // touches the edge.
+  const bool starved = input.inlet_film_fraction < 1.0;
+  const int dir = u >= 0.0 ? 1 : -1;
+  if (!jws.warm || !starved || dir != jws.inlet_gas_dir)
+    std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
+  jws.inlet_gas_dir = starved ? dir : 0;
   // An edge gas pressure below p_cav would drain a cavitated neighbour
   // below θ = 0 (the gas cannot pull the film below the cavity pressure):
   // the edge then acts at p_cav (docs/theory.md).
@@ -218,7 +226,6 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   ws.p_Pa[0] = p_first;
   ws.p_Pa[n - 1] = p_last;
   jws.full[0] = jws.full[n - 1] = 1;
-  const bool starved = input.inlet_film_fraction < 1.0;
   const double p_in = u >= 0.0 ? p_first : p_last;
   SetEdgeFilmFractions(n, u, input.inlet_film_fraction, jws);
 

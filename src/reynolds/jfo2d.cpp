@@ -99,7 +99,7 @@ void SetEdgeFilmFractions(const Grid2D& g, const Jfo2DInput& in, Jfo2DWorkspace&
 /// cycle, docs/reliability.md), and every cavity that touches it in x or φ
 /// (one gas region: a face between gas at p_in and a cavity at p_cav would
 /// carry a pressure-driven flux of liquid between two gas-filled cells).
-/// jws.inlet_gas carries the flags through the iterations of one solve.
+/// jws.inlet_gas carries the flags through the iterations and warm starts.
 void UpdatePinnedPressures(const Grid2D& g, const Jfo2DInput& in, const EdgePressures& e, double p_cav,
                            Jfo2DWorkspace& jws) {
   std::fill(jws.p_pin.begin(), jws.p_pin.end(), p_cav);
@@ -234,7 +234,11 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
   const bool reversed = J.u_m_s * in.entrainment_m_s < 0.0;
   if (in.entrainment_m_s != 0.0) J.u_m_s = in.entrainment_m_s;
   if (!jws.warm || !ws.warm || reversed) cold_start();
-  std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);  // this solve's gas starts at the edge
+  // The inlet gas is carried by a warm start like θ (jfo1d.cpp); after a
+  // cold start, a flooded solve or a flow reversal it starts at the edge.
+  if (!jws.warm || !ws.warm || reversed || input.inlet_film_fraction.empty() || jws.forget_inlet_gas)
+    std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
+  jws.forget_inlet_gas = false;
   SetBoundaries(g, edges, ws, jws);
   SetEdgeFilmFractions(g, input, jws);
 

@@ -45,10 +45,14 @@ struct Jfo1DWorkspace {
   /// Pressure a cavitated node is pinned at [Pa]: p_cav, or in a starved
   /// inlet (inlet_film_fraction < 1) the upstream edge's gas pressure.
   std::vector<double> p_pin;
-  /// 1: cavitated node that holds the starved inlet's edge gas during the
-  /// current solve (the block touching the upstream edge, or a pocket of it
-  /// a liquid bridge has cut off since), pinned at the edge pressure.
+  /// 1: cavitated node that holds the starved inlet's edge gas (the block
+  /// touching the upstream edge, or a pocket of it a liquid bridge has cut
+  /// off since), pinned at the edge pressure; carried to the next warm
+  /// solve in the same flow direction, as θ is, until ForgetInletGas.
   std::vector<char> inlet_gas;
+  int inlet_gas_dir = 0;          ///< direction of u (±1) inlet_gas was found for; 0: none
+  /// The next solve finds the inlet gas afresh (the block touching the edge).
+  void ForgetInletGas() { inlet_gas_dir = 0; }
   std::vector<double> residual;   ///< mass residual R_i of each control volume [kg/(m·s)]
   /// ∂R_i/∂p (jp_*) and ∂R_i/∂θ (jt_*) at the last iterate, on the
   /// tridiagonal pattern: *_l multiplies node i−1, *_d node i, *_u node i+1.

@@ -58,8 +58,12 @@ struct Jfo2DWorkspace {
   /// 1: cavitated node that holds the starved inlet's edge gas during the
   /// current solve (jfo1d.hpp): the block touching a starved column's
   /// upstream edge, pockets of it cut off by a liquid bridge, and any
-  /// cavity that touches it (in x or φ), all pinned at the edge pressure.
+  /// cavity that touches it (in x or φ), all pinned at the edge pressure;
+  /// carried to the next warm solve, as θ is, until ForgetInletGas.
   std::vector<char> inlet_gas;
+  /// The next solve finds the inlet gas afresh (jfo1d.hpp).
+  void ForgetInletGas() { forget_inlet_gas = true; }
+  bool forget_inlet_gas = true;  ///< set by ForgetInletGas, cleared by the next solve
   int restarts = 0;             ///< cold restarts of the last solve (diagnostic)
   int slice_iterations = 0;     ///< 1D JFO iterations of the last cold start, all columns
   /// Assembly, Jacobian blocks, factorisation and scratch (jfo2d.cpp).
