@@ -161,6 +161,12 @@ void UpdatePinnedPressures(int n, double u, bool starved, double p_in, double p_
     if (!jws.full[i] && jws.inlet_gas[i - 1]) jws.inlet_gas[i] = 1;
   for (int i = n - 3; i >= 1; --i)
     if (!jws.full[i] && jws.inlet_gas[i + 1]) jws.inlet_gas[i] = 1;
+  // Gas that reaches the downstream edge is no inlet gas held by a meniscus:
+  // the gap is open to that edge, and cavitated cells at p_in beside an
+  // edge at a lower pressure would drain liquid into it (θ < 0). It is a
+  // cavity at p_cav, as without a starved inlet.
+  const int last = dir > 0 ? n - 2 : 1;
+  for (int i = last; i != first - dir && jws.inlet_gas[i]; i -= dir) jws.inlet_gas[i] = 0;
   for (int i = 1; i + 1 < n; ++i) {
     const bool beside_gas = jws.inlet_gas[i - 1] || jws.inlet_gas[i + 1];
     if (jws.inlet_gas[i] || (jws.full[i] && (beside_gas || i == first))) jws.p_pin[i] = p_in;

@@ -134,6 +134,30 @@ void UpdatePinnedPressures(const Grid2D& g, const Jfo2DInput& in, const EdgePres
       for (int i = nx - 2; i >= 1; --i) grew |= join(i, j, i + 1, j);
     }
   }
+  // Gas that reaches the downstream edge is no inlet gas held by a meniscus
+  // (jfo1d.cpp): the gap is open to that edge, so the whole region is a
+  // cavity at p_cav. Marked 2 from that edge through the region, then cleared.
+  const int last = forward ? nx - 2 : 1;
+  for (int j = 0; j < nphi; ++j)
+    if (!g.gap_column[j] && gas[g.Index(last, j)]) gas[g.Index(last, j)] = 2;
+  auto marked = [&](int i2, int j2) { return interior(i2, j2) && gas[g.Index(i2, j2)] == 2; };
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (int j = 0; j < nphi; ++j) {
+      if (g.gap_column[j]) continue;
+      const int js = (j + nphi - 1) % nphi, jn = (j + 1) % nphi;
+      for (int i = 1; i + 1 < nx; ++i) {
+        char& k = gas[g.Index(i, j)];
+        if (k == 1 && (marked(i - 1, j) || marked(i + 1, j) || marked(i, js) || marked(i, jn))) k = 2, grew = true;
+      }
+      for (int i = nx - 2; i >= 1; --i) {
+        char& k = gas[g.Index(i, j)];
+        if (k == 1 && marked(i + 1, j)) k = 2, grew = true;
+      }
+    }
+  }
+  for (char& k : gas)
+    if (k == 2) k = 0;
   for (int j = 0; j < nphi; ++j) {
     if (g.gap_column[j]) continue;
     const int js = (j + nphi - 1) % nphi, jn = (j + 1) % nphi;

@@ -3,6 +3,7 @@
 // fail and now runs) and the floating-point traps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cfenv>
 #include <cmath>
 #include <cstdlib>
@@ -101,6 +102,53 @@ TEST(RobustnessFindings, ShearThinningAtTheFirstStepDoesNotIterateOnNaN) {
 TEST(RobustnessFindings, StarvedInletWithBoostAtADeadCentre) {
   const Problem p = io::LoadProblem(kData + "starved_boost_dead_centre.toml");
   ExpectBalanced(p, SimulateCycle(p));
+}
+
+// JFO with a starved inlet (the sweep's third cause, docs/reliability.md):
+// balanced, periodic, the oil balance closed to SPEC §5's 1e-6 (over the
+// cycle; quasi-static, where each step is steady: inflow = outflow at each
+// step) and the film fractions in [0, 1].
+void ExpectJfoCycleSettles(const Problem& p, const CycleResult& r) {
+  ASSERT_EQ(p.reynolds.cavitation, reynolds::Cavitation::kJfo);
+  ASSERT_EQ(p.reynolds.inlet, reynolds::Inlet::kStarved);
+  ExpectBalanced(p, r);
+  if (p.cycle.squeeze) {
+    EXPECT_EQ(r.summary.termination, CycleTermination::kPeriodic) << r.summary.message;
+    EXPECT_LT(r.summary.oil_balance_error, 1e-6);
+  } else {
+    EXPECT_EQ(r.summary.termination, CycleTermination::kQuasiStatic) << r.summary.message;
+    double flow = 0.0;
+    for (const auto& row : r.steps) flow = std::max(flow, std::abs(row.oil_flow_kg_s));
+    for (const auto& row : r.steps) EXPECT_LE(std::abs(row.oil_net_inflow_kg_s), 1e-6 * flow) << row.crank_deg;
+  }
+  for (const auto& row : r.steps) {
+    EXPECT_GE(row.trailing_film_fraction, 0.0) << row.crank_deg;
+    EXPECT_LE(row.trailing_film_fraction, 1.0) << row.crank_deg;
+  }
+}
+
+// One node inside the starved inlet's gas fills first and cuts a pocket of
+// the gas off the edge: the pocket used to be re-pinned at p_cav, and the
+// bridge then drained below p_in, cavitated, re-joined the gas, over-filled
+// again (the active set cycled at 182°, problem 16 of the sweep).
+TEST(RobustnessFindings, StarvedInletGasCutOffByABridgeKeepsTheEdgePressure) {
+  const Problem p = io::LoadProblem(kData + "starved_inlet_gas_pocket.toml");
+  ExpectJfoCycleSettles(p, SimulateCycle(p));
+}
+
+// The same in 2D (problem 110, 184°): the 2D set cycled on the same rule.
+TEST(RobustnessFindings, StarvedInletGasPocketIn2D) {
+  const Problem p = io::LoadProblem(kData + "starved_inlet_gas_pocket_2d.toml");
+  ExpectJfoCycleSettles(p, SimulateCycle(p));
+}
+
+// Quasi-static JFO at exactly 180°: U ~ 1e-15 m/s of roundoff was the only θ
+// transport (the set never settled); at 585° the balance's Newton bounced
+// between the ends of a bracket holding a kink of the load (problem 212).
+TEST(RobustnessFindings, StarvedQuasiStaticJfoAtAnExactDeadCentre) {
+  const Problem p = io::LoadProblem(kData + "starved_quasi_static_dead_centre.toml");
+  ASSERT_FALSE(p.cycle.squeeze);
+  ExpectJfoCycleSettles(p, SimulateCycle(p));
 }
 
 TEST(FloatingPointTraps, DefaultFollowsTheBuildType) {
