@@ -222,7 +222,7 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   // touches the edge.
   const bool starved = input.inlet_film_fraction < 1.0;
   const int dir = u >= 0.0 ? 1 : -1;
-  if (!jws.warm || !starved || dir != jws.inlet_gas_dir)
+  if (starved && (!jws.warm || dir != jws.inlet_gas_dir))  // flooded: the flags are not read
     std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
   jws.inlet_gas_dir = starved ? dir : 0;
   // An edge gas pressure below p_cav would drain a cavitated neighbour

@@ -260,9 +260,12 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
   if (!jws.warm || !ws.warm || reversed) cold_start();
   // The inlet gas is carried by a warm start like θ (jfo1d.cpp); after a
   // cold start, a flooded solve or a flow reversal it starts at the edge.
-  if (!jws.warm || !ws.warm || reversed || input.inlet_film_fraction.empty() || jws.forget_inlet_gas)
+  // Flooded, the flags are not read; the next starved solve starts afresh.
+  if (input.inlet_film_fraction.empty()) jws.forget_inlet_gas = true;
+  else if (!jws.warm || !ws.warm || reversed || jws.forget_inlet_gas) {
     std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
-  jws.forget_inlet_gas = false;
+    jws.forget_inlet_gas = false;
+  }
   SetBoundaries(g, edges, ws, jws);
   SetEdgeFilmFractions(g, input, jws);
 
