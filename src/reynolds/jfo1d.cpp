@@ -182,18 +182,49 @@ void LoadStep(int n, double p_cav, const Reynolds1DWorkspace& ws, Jfo1DWorkspace
 /// Pressure of each cavitated node: p_cav, except in a starved inlet. There
 /// the gap between the leading edge and the meniscus is partly filled with
 /// the gas of that edge, so the cavitated block that touches the upstream
-/// edge, and the first full node after it (the meniscus may move past it),
-/// sit at the edge pressure p_in (≥ p_cav) instead: the edge gas then
-/// pushes no oil in, and the oil enters only with the supply film.
+/// edge sits at the edge pressure p_in (≥ p_cav) instead: the edge gas then
+/// pushes no oil in, and the oil enters only with the supply film. A full
+/// node touching that gas (the meniscus, which may move past it) is pinned
+/// at p_in as well: liquid below the pressure of the gas beside it gives way.
+///
+/// The gas keeps p_in when a liquid bridge cuts a pocket of it off from the
+/// edge (squeeze or a converging gap fills one node of the block first):
+/// the trapped gas does not fall to the cavity pressure p_cav because a
+/// node upstream filled. Re-pinning such a pocket at p_cav (the rule up to
+/// issue 9) made the discrete problem set-dependent with no fixed point:
+/// as gas at p_in the bridge node is over-filled (θ > 1), as liquid between
+/// p_in and a pocket at p_cav it drains below p_in, and the active set
+/// cycled (robustness sweep, docs/reliability.md). With both neighbours
+/// at p_in the two states agree (θ > 1 as gas ⟺ p > p_in as liquid, the
+/// same excess of oil), so the switching has a fixed point. jws.inlet_gas
+/// carries the flags through the iterations (and warm starts); a node
+/// leaves the gas when it fills.
 void UpdatePinnedPressures(int n, double u, bool starved, double p_in, double p_cav,
                            Jfo1DWorkspace& jws) {
   std::fill(jws.p_pin.begin(), jws.p_pin.end(), p_cav);
   if (!starved) return;
   const int dir = u >= 0.0 ? 1 : -1;
   const int first = dir > 0 ? 1 : n - 2, end = dir > 0 ? n - 1 : 0;
-  int i = first;
-  for (; i != end && !jws.full[i]; i += dir) jws.p_pin[i] = p_in;
-  if (i != end) jws.p_pin[i] = p_in;
+  for (int i = first; i != end && !jws.full[i]; i += dir) jws.inlet_gas[i] = 1;
+  for (int i = 1; i + 1 < n; ++i)
+    if (jws.full[i]) jws.inlet_gas[i] = 0;
+  // A cavity that touches the gas is part of it (the edge gas floods it): a
+  // face between gas at p_in and a cavity at p_cav would carry a pressure-
+  // driven flux k (p_in − p_cav)/Δx of liquid between two gas-filled cells.
+  for (int i = 2; i + 1 < n; ++i)
+    if (!jws.full[i] && jws.inlet_gas[i - 1]) jws.inlet_gas[i] = 1;
+  for (int i = n - 3; i >= 1; --i)
+    if (!jws.full[i] && jws.inlet_gas[i + 1]) jws.inlet_gas[i] = 1;
+  // Gas that reaches the downstream edge is no inlet gas held by a meniscus:
+  // the gap is open to that edge, and cavitated cells at p_in beside an
+  // edge at a lower pressure would drain liquid into it (θ < 0). It is a
+  // cavity at p_cav, as without a starved inlet.
+  const int last = dir > 0 ? n - 2 : 1;
+  for (int i = last; i != first - dir && jws.inlet_gas[i]; i -= dir) jws.inlet_gas[i] = 0;
+  for (int i = 1; i + 1 < n; ++i) {
+    const bool beside_gas = jws.inlet_gas[i - 1] || jws.inlet_gas[i + 1];
+    if (jws.inlet_gas[i] || (jws.full[i] && (beside_gas || i == first))) jws.p_pin[i] = p_in;
+  }
 }
 
 /// Cold start: the Swift–Stieber solution fixes p and the cavitated set;
@@ -220,6 +251,7 @@ void Jfo1DWorkspace::Resize(int nodes) {
     v->assign(nodes, 0.0);
   a_face.assign(nodes - 1, 0.0);
   full.assign(nodes, 1);
+  inlet_gas.assign(nodes, 0);
   warm = false;
   dz_dh_valid = false;
 }
@@ -237,6 +269,16 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   const double p_cav = opt.cavitation_pressure_Pa;
   const double u = in.entrainment_m_s;
   if (!jws.warm) ColdStart(g, oil, opt, input, ws, jws);
+  // The inlet gas is carried by a warm start like θ: the pockets the last
+  // solve left at p_in stay gas, so that the same film solved again (the
+  // radial balance returning to an h_m) gives the same state. After a cold
+  // start, a flooded solve or a flow reversal it starts as the block that
+  // touches the edge.
+  const bool starved = input.inlet_film_fraction < 1.0;
+  const int dir = u >= 0.0 ? 1 : -1;
+  if (starved && (!jws.warm || dir != jws.inlet_gas_dir))  // flooded: the flags are not read
+    std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
+  jws.inlet_gas_dir = starved ? dir : 0;
   // An edge gas pressure below p_cav would drain a cavitated neighbour
   // below θ = 0 (the gas cannot pull the film below the cavity pressure):
   // the edge then acts at p_cav (docs/theory.md).
@@ -244,7 +286,6 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   ws.p_Pa[0] = p_first;
   ws.p_Pa[n - 1] = p_last;
   jws.full[0] = jws.full[n - 1] = 1;
-  const bool starved = input.inlet_film_fraction < 1.0;
   const double p_in = u >= 0.0 ? p_first : p_last;
   SetEdgeFilmFractions(n, u, input.inlet_film_fraction, jws);
 
@@ -276,6 +317,7 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   for (int it = 0; it < limit; ++it) {
     if (it == kRestartAfter && jws.restarts == 0) {
       ColdStart(g, oil, opt, input, ws, jws);
+      std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
       ws.p_Pa[0] = p_first;
       ws.p_Pa[n - 1] = p_last;
       SetEdgeFilmFractions(n, u, input.inlet_film_fraction, jws);
