@@ -39,10 +39,10 @@ endif()
 
 # Robustness sweep sample (issue 9, part 3): 24 random valid problems, each in
 # a child process with a 30 s limit. It fails on any silent failure (NaN, an
-# unbalanced row, an unclear error, a crash, a hang) and on more than 5
+# unbalanced row, an unclear error, a crash, a hang) and on more than 2
 # reported solver errors (the whole sweep's rate and its causes are in
 # docs/reliability.md; the target is < 1 %). The full sweep (300 problems)
 # is the documented command there.
 add_test(NAME Robustness.SweepSample
-         COMMAND ringsim_robustness --count 24 --seed 1 --timeout-s 30 --max-reported 5)
+         COMMAND ringsim_robustness --count 24 --seed 1 --timeout-s 30 --max-reported 2)
 set_tests_properties(Robustness.SweepSample PROPERTIES TIMEOUT 300)
