@@ -132,14 +132,13 @@ FilmSolve SolveLoadsGuarded(const ConjunctionModel& model, const ConjunctionCond
 constexpr double kMostNegativeLambda = -3.0;
 
 /// The fallback of SolveRadialBalance when the load exceeds what film and
-/// asperities carry at the thinnest film the film solver takes, h_floor (the
-/// smallest film allowed, or the thinnest one whose pressures stay finite):
-/// the film stays at h_floor and the asperities' mean planes come closer by
+/// asperities carry at the smallest film allowed, h_floor: the film stays at h_floor and the asperities' mean planes come closer by
 /// δ, so they carry W_a(h_floor − δ) (Greenwood–Tripp at λ < 0; docs/theory.md,
 /// "Mean-plane interference"). W_a grows monotonically with δ, so δ follows
 /// from the asperity load alone by safeguarded Newton, without film solves;
 /// one film solve at the end leaves the workspace consistent for the outputs.
-/// False (and s untouched but for the message) when even λ = −3 falls short.
+/// False when a film solve fails or even λ = −3 falls short (s.message then
+/// says by how much; the caller adds the rest of the report).
 bool SolveWithInterference(const ConjunctionModel& model, const ConjunctionCondition& c,
                            double applied_N_per_m, double h_floor_m, ConjunctionWorkspace& ws,
                            BalanceSummary& s) {
