@@ -122,6 +122,9 @@ void AssembleJfo(const Grid1D& g, const Reynolds1DInput& in, Reynolds1DWorkspace
     jws.a_face[f] = u * 0.5 * (rho[f] + rho[f + 1]) * h;
     ws.couette_face[f] = jws.a_face[f] * th[Upwind(f, u)];
   }
+  // A blown-through gap's exit (UpdatePinnedPressures): gas, not liquid,
+  // flows out through it, so the liquid leaves by Couette transport only.
+  if (jws.closed_face >= 0) ws.k_face[jws.closed_face] = 0.0;
   const bool squeeze = in.dt_s > 0.0;
   const double sq = squeeze ? dx / in.dt_s : 0.0;
   const JfoRowArrays r{ws.p_Pa.data(),
@@ -202,6 +205,7 @@ void LoadStep(int n, double p_cav, const Reynolds1DWorkspace& ws, Jfo1DWorkspace
 void UpdatePinnedPressures(int n, double u, bool starved, double p_in, double p_cav,
                            Jfo1DWorkspace& jws) {
   std::fill(jws.p_pin.begin(), jws.p_pin.end(), p_cav);
+  jws.closed_face = -1;
   if (!starved) return;
   const int dir = u >= 0.0 ? 1 : -1;
   const int first = dir > 0 ? 1 : n - 2, end = dir > 0 ? n - 1 : 0;
@@ -219,8 +223,32 @@ void UpdatePinnedPressures(int n, double u, bool starved, double p_in, double p_
   // the gap is open to that edge, and cavitated cells at p_in beside an
   // edge at a lower pressure would drain liquid into it (θ < 0). It is a
   // cavity at p_cav, as without a starved inlet.
+  //
+  // Blow-through (issue 9): when that gas is the inlet gas itself, every
+  // node from the upstream edge to the downstream one, the film no longer
+  // seals the edge gas: the gap is one open channel. Turning it into a
+  // cavity at p_cav then let the upstream edge push liquid into its first
+  // node by k (p_in − p_cav)/Δx, the node filled, drained below p_in as a
+  // one-node bridge against p_cav, and the set had no fixed point. The
+  // channel instead keeps the pressure of the edge its gas comes from, p_in,
+  // and its exit face carries no pressure-driven liquid flux (gas, not
+  // liquid, leaves there): the liquid runs through as striations by Couette
+  // transport and squeeze only (θ ∈ [0, 1] by upwinding). The state holds
+  // for the crank step (jws.blown_through, reset with the flags): a node
+  // that fills inside the channel is a bridge between gas at p_in on both
+  // sides, consistent as a trapped pocket's (θ > 1 as gas ⟺ p > p_in as
+  // liquid), instead of a bridge that drains into a cavity at p_cav.
   const int last = dir > 0 ? n - 2 : 1;
-  for (int i = last; i != first - dir && jws.inlet_gas[i]; i -= dir) jws.inlet_gas[i] = 0;
+  if (!jws.blown_through && jws.inlet_gas[last]) {
+    bool through = true;
+    for (int i = first; i != end; i += dir) through = through && jws.inlet_gas[i];
+    jws.blown_through = through;
+  }
+  if (jws.blown_through) {
+    if (jws.inlet_gas[last]) jws.closed_face = dir > 0 ? n - 2 : 0;
+  } else {
+    for (int i = last; i != first - dir && jws.inlet_gas[i]; i -= dir) jws.inlet_gas[i] = 0;
+  }
   for (int i = 1; i + 1 < n; ++i) {
     const bool beside_gas = jws.inlet_gas[i - 1] || jws.inlet_gas[i + 1];
     if (jws.inlet_gas[i] || (jws.full[i] && (beside_gas || i == first))) jws.p_pin[i] = p_in;
@@ -252,6 +280,8 @@ void Jfo1DWorkspace::Resize(int nodes) {
   a_face.assign(nodes - 1, 0.0);
   full.assign(nodes, 1);
   inlet_gas.assign(nodes, 0);
+  blown_through = false;
+  closed_face = -1;
   warm = false;
   dz_dh_valid = false;
 }
@@ -276,8 +306,11 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
   // touches the edge.
   const bool starved = input.inlet_film_fraction < 1.0;
   const int dir = u >= 0.0 ? 1 : -1;
-  if (starved && (!jws.warm || dir != jws.inlet_gas_dir))  // flooded: the flags are not read
-    std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
+  if (!starved || !jws.warm || dir != jws.inlet_gas_dir) {  // flooded: the flags are not read
+    if (starved) std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
+    jws.blown_through = false;
+    jws.closed_face = -1;
+  }
   jws.inlet_gas_dir = starved ? dir : 0;
   // An edge gas pressure below p_cav would drain a cavitated neighbour
   // below θ = 0 (the gas cannot pull the film below the cavity pressure):
@@ -318,6 +351,8 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
     if (it == kRestartAfter && jws.restarts == 0) {
       ColdStart(g, oil, opt, input, ws, jws);
       std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
+      jws.blown_through = false;
+      jws.closed_face = -1;
       ws.p_Pa[0] = p_first;
       ws.p_Pa[n - 1] = p_last;
       SetEdgeFilmFractions(n, u, input.inlet_film_fraction, jws);
@@ -435,7 +470,7 @@ void FilmShiftDerivative(const Grid1D& g, const Reynolds1DInput& in, const Reyno
   auto dq = [&](int f) {
     const double rho_f = 0.5 * (ws.rho_kg_m3[f] + ws.rho_kg_m3[f + 1]);
     const double h = in.h_face_m[f];
-    const double dk = 0.125 * (ws.rho_over_eta[f] + ws.rho_over_eta[f + 1]) * h * h;  // 3k/h
+    const double dk = f == jws.closed_face ? 0.0 : 0.125 * (ws.rho_over_eta[f] + ws.rho_over_eta[f + 1]) * h * h;  // 3k/h
     return u * rho_f * th[Upwind(f, u)] - dk * (p[f + 1] - p[f]) * inv_dx;
   };
   double q_left = dq(0);

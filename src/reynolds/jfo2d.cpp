@@ -103,6 +103,8 @@ void SetEdgeFilmFractions(const Grid2D& g, const Jfo2DInput& in, Jfo2DWorkspace&
 void UpdatePinnedPressures(const Grid2D& g, const Jfo2DInput& in, const EdgePressures& e, double p_cav,
                            Jfo2DWorkspace& jws) {
   std::fill(jws.p_pin.begin(), jws.p_pin.end(), p_cav);
+  ImplJfo& J = *jws.impl;
+  std::fill(J.closed_x.begin(), J.closed_x.end(), 0);
   if (in.inlet_film_fraction.empty()) return;
   const int nx = g.nx(), nphi = g.nphi();
   const bool forward = in.film.entrainment_m_s >= 0.0;
@@ -156,8 +158,18 @@ void UpdatePinnedPressures(const Grid2D& g, const Jfo2DInput& in, const EdgePres
       }
     }
   }
+  // Blow-through (jfo1d.cpp): a region marked from the downstream edge that
+  // reaches a starved column's upstream edge is the inlet gas itself, open
+  // end to end. It keeps p_in, and the exit faces of its gas nodes carry no
+  // pressure-driven liquid flux; held for the crank step (J.blown_through).
+  if (!J.blown_through)
+    for (int j = 0; j < nphi && !J.blown_through; ++j)
+      if (!g.gap_column[j] && in.inlet_film_fraction[j] < 1.0 && gas[g.Index(first, j)] == 2) J.blown_through = true;
   for (char& k : gas)
-    if (k == 2) k = 0;
+    if (k == 2) k = J.blown_through ? 1 : 0;
+  if (J.blown_through)
+    for (int j = 0; j < nphi; ++j)
+      if (!g.gap_column[j] && gas[g.Index(last, j)]) J.closed_x[j * (nx - 1) + (forward ? nx - 2 : 0)] = 1;
   for (int j = 0; j < nphi; ++j) {
     if (g.gap_column[j]) continue;
     const int js = (j + nphi - 1) % nphi, jn = (j + 1) % nphi;
@@ -212,6 +224,8 @@ void SliceGuess(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds
       J.slice_face[i] = in.h_xface_m.empty() ? 0.5 * (J.slice_node[i] + J.slice_node[i + 1])
                                              : in.h_xface_m[j * (nx - 1) + i];
     in1.inlet_film_fraction = InletFraction(input, j);
+    J.slice_jfo.blown_through = false;  // each column's gas is blown through or not by itself
+    J.slice_jfo.closed_face = -1;
     const auto r = SolveJfo1D(g.x, oil, o, in1, J.slice, J.slice_jfo);
     jws.slice_iterations += r.iterations;
     for (int i = 1; i + 1 < nx; ++i) {
@@ -265,6 +279,12 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
   else if (!jws.warm || !ws.warm || reversed || jws.forget_inlet_gas) {
     std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
     jws.forget_inlet_gas = false;
+    J.blown_through = false;
+    std::fill(J.closed_x.begin(), J.closed_x.end(), 0);
+  }
+  if (input.inlet_film_fraction.empty()) {
+    J.blown_through = false;
+    std::fill(J.closed_x.begin(), J.closed_x.end(), 0);
   }
   SetBoundaries(g, edges, ws, jws);
   SetEdgeFilmFractions(g, input, jws);
@@ -283,6 +303,8 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
     if (it == kRestartAfter && jws.restarts == 0) {
       cold_start();
       std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
+      J.blown_through = false;
+      std::fill(J.closed_x.begin(), J.closed_x.end(), 0);
       SetEdgeFilmFractions(g, input, jws);
       ++jws.restarts;
       refresh = true;

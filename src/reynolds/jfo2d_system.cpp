@@ -33,6 +33,7 @@ void PrepareJfo2D(const Grid2D& g, const Reynolds2DWorkspace& ws, Jfo2DWorkspace
   jws.p_pin.assign(g.size(), 0.0);
   jws.inlet_gas.assign(g.size(), 0);
   J.a_x.assign((g.nx() - 1) * g.nphi(), 0.0);
+  J.closed_x.assign((g.nx() - 1) * g.nphi(), 0);
   const int nu = static_cast<int>(s.node_of.size());
   for (auto* v : {&J.residual, &J.jp_c, &J.jp_w, &J.jp_e, &J.jp_s, &J.jp_n, &J.jt_c, &J.jt_w, &J.jt_e, &J.a_diag,
                   &J.op_c, &J.op_w, &J.op_e, &J.op_s, &J.op_n, &J.dz_dh})
@@ -62,7 +63,7 @@ void AssembleJfo2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspa
       const int f = j * (nx - 1) + i, a = g.Index(i, j), b = a + 1;
       const double hf = in.h_xface_m.empty() ? 0.5 * (h[a] + h[b]) : in.h_xface_m[f];
       s.h_x[f] = hf;
-      s.k_x[f] = 0.5 * (m[a] + m[b]) * (hf * hf * hf / 12.0);
+      s.k_x[f] = J.closed_x[f] ? 0.0 : 0.5 * (m[a] + m[b]) * (hf * hf * hf / 12.0);
       J.a_x[f] = u * 0.5 * (rho[a] + rho[b]) * hf;
       s.couette_x[f] = J.a_x[f] * th[UpwindNode(a, b, u)];
     }

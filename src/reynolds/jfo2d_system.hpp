@@ -23,6 +23,12 @@ struct Jfo2DWorkspace::Impl {
   double u_m_s = 0.0;  ///< entrainment speed of the last solve with u ≠ 0 [m/s]
   /// Couette coefficient u (ρh)_face per unit θ of the x-faces, index j·(nx−1)+i [kg/(m·s)].
   std::vector<double> a_x;
+  /// Blow-through (jfo2d.cpp UpdatePinnedPressures): the inlet gas has
+  /// reached the downstream edge from the upstream one during this crank
+  /// step; closed_x[f] = 1 marks the exit x-faces of gas nodes, which carry
+  /// no pressure-driven liquid flux (k_x = 0). Reset with inlet_gas.
+  bool blown_through = false;
+  std::vector<char> closed_x;
   // Per unknown: mass residual R (divided by dy) [kg/(m·s)], ∂R/∂p of the
   // row's own node and its W, E, S, N neighbours, ∂R/∂θ of own, W, E (the
   // Couette flux is along x only), and the diagonal of A (scales).

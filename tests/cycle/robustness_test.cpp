@@ -124,6 +124,8 @@ void ExpectJfoCycleSettles(const Problem& p, const CycleResult& r) {
   for (const auto& row : r.steps) {
     EXPECT_GE(row.trailing_film_fraction, 0.0) << row.crank_deg;
     EXPECT_LE(row.trailing_film_fraction, 1.0) << row.crank_deg;
+    EXPECT_GE(row.cavitated_fraction, 0.0) << row.crank_deg;
+    EXPECT_LE(row.cavitated_fraction, 1.0) << row.crank_deg;
   }
 }
 
@@ -139,6 +141,25 @@ TEST(RobustnessFindings, StarvedInletGasCutOffByABridgeKeepsTheEdgePressure) {
 // The same in 2D (problem 110, 184°): the 2D set cycled on the same rule.
 TEST(RobustnessFindings, StarvedInletGasPocketIn2D) {
   const Problem p = io::LoadProblem(kData + "starved_inlet_gas_pocket_2d.toml");
+  ExpectJfoCycleSettles(p, SimulateCycle(p));
+}
+
+// Blow-through (problem 183, 198°): the combustion-side gas above a starved
+// film (0.41 µm of supply) drained a one-node bridge and reached the
+// trailing edge; as a cavity at p_cav it let the edge push oil into the
+// first node, which filled and drained again: no set was consistent. The
+// blown-through gap keeps the edge gas pressure with its exit closed to
+// pressure-driven liquid flux (docs/theory.md "Starved inlet").
+TEST(RobustnessFindings, StarvedFilmBlownThroughByTheEdgeGas) {
+  const Problem p = io::LoadProblem(kData + "starved_blow_through.toml");
+  ASSERT_EQ(p.film.dimension, FilmDimension::k1D);
+  ExpectJfoCycleSettles(p, SimulateCycle(p));
+}
+
+// The same in 2D (problem 25).
+TEST(RobustnessFindings, StarvedFilmBlownThroughIn2D) {
+  const Problem p = io::LoadProblem(kData + "starved_blow_through_2d.toml");
+  ASSERT_EQ(p.film.dimension, FilmDimension::k2D);
   ExpectJfoCycleSettles(p, SimulateCycle(p));
 }
 

@@ -287,6 +287,13 @@ std::string CheckOne(const std::string& text, const std::string& base_dir, int i
         if (!std::isfinite(v))
           return "nonfinite\tcrank angle " + Num(row.crank_deg) + ": a non-finite value in a returned result";
       if (!(row.h_min_m > 0.0)) return "nonpositive_film\tcrank angle " + Num(row.crank_deg);
+      // Film fractions (JFO θ, the cavitated share of the face): in [0, 1],
+      // to roundoff (a θ < 0 is liquid drained out of a gas-filled cell).
+      constexpr double kFractionSlack = 1e-9;
+      for (double f : {row.trailing_film_fraction, row.cavitated_fraction})
+        if (!(f >= -kFractionSlack && f <= 1.0 + kFractionSlack))
+          return "fraction_out_of_range\tcrank angle " + Num(row.crank_deg) + ": trailing film fraction " +
+                 Num(row.trailing_film_fraction) + ", cavitated fraction " + Num(row.cavitated_fraction);
       const double residual =
           std::abs(row.hydrodynamic_load_N + row.asperity_load_N - row.applied_load_N) / row.applied_load_N;
       if (residual > worst) worst = residual, worst_deg = row.crank_deg;

@@ -51,6 +51,13 @@ struct Jfo1DWorkspace {
   /// solve in the same flow direction, as θ is, until ForgetInletGas.
   std::vector<char> inlet_gas;
   int inlet_gas_dir = 0;          ///< direction of u (±1) inlet_gas was found for; 0: none
+  /// The inlet gas has reached the downstream edge from the upstream one
+  /// during the current crank step (the film is blown through): from then
+  /// on gas at the downstream edge stays inlet gas at p_in, and the last
+  /// face carries no pressure-driven liquid flux while its node is gas
+  /// (docs/theory.md "Starved inlet", blow-through). Reset with the flags.
+  bool blown_through = false;
+  int closed_face = -1;           ///< face closed to pressure-driven flux (−1: none)
   /// The next solve finds the inlet gas afresh (the block touching the edge).
   void ForgetInletGas() { inlet_gas_dir = 0; }
   std::vector<double> residual;   ///< mass residual R_i of each control volume [kg/(m·s)]
