@@ -156,7 +156,7 @@ TEST(RobustnessFindings, StarvedFilmBlownThroughByTheEdgeGas) {
   ExpectJfoCycleSettles(p, SimulateCycle(p));
 }
 
-// The same in 2D (problem 25).
+// The same in 2D (problem 100, 184°).
 TEST(RobustnessFindings, StarvedFilmBlownThroughIn2D) {
   const Problem p = io::LoadProblem(kData + "starved_blow_through_2d.toml");
   ASSERT_EQ(p.film.dimension, FilmDimension::k2D);
