@@ -470,7 +470,8 @@ void FilmShiftDerivative(const Grid1D& g, const Reynolds1DInput& in, const Reyno
   auto dq = [&](int f) {
     const double rho_f = 0.5 * (ws.rho_kg_m3[f] + ws.rho_kg_m3[f + 1]);
     const double h = in.h_face_m[f];
-    const double dk = f == jws.closed_face ? 0.0 : 0.125 * (ws.rho_over_eta[f] + ws.rho_over_eta[f + 1]) * h * h;  // 3k/h
+    // 3k/h (zero on a blown-through gap's closed exit face)
+    const double dk = f == jws.closed_face ? 0.0 : 0.125 * (ws.rho_over_eta[f] + ws.rho_over_eta[f + 1]) * h * h;
     return u * rho_f * th[Upwind(f, u)] - dk * (p[f + 1] - p[f]) * inv_dx;
   };
   double q_left = dq(0);
