@@ -226,7 +226,15 @@ ConjunctionOutputs EvaluateSliceOutputs(const ConjunctionModel& model, const Con
   // the film at the lowest node of the profile (s = 0 there).
   const int i_min = static_cast<int>(std::min_element(h.begin(), h.end()) - h.begin());
   double asperity_load, asperity_slope;
-  model.face_asperity_load().Evaluate(h[i_min] - interference, &asperity_load, &asperity_slope);
+  if (ws.tilted_profile) {
+    // A twisted 2D column (SPEC §3): its film is not h_m + s(x), so the
+    // face's table does not apply; the same trapezoid sum, node by node.
+    asperity_load = Integrate(n, dx, [&](int i) {
+      return h[i] - interference < h_contact ? asp.Pressure_Pa(h[i] - interference) : 0.0;
+    });
+  } else {
+    model.face_asperity_load().Evaluate(h[i_min] - interference, &asperity_load, &asperity_slope);
+  }
   const double tau0 = asp.spec().enabled ? asp.spec().eyring_stress_Pa : 0.0;
   out.friction_boundary_N_per_m =
       sign * (tau0 * Integrate(n, dx, [&](int i) { return area[i]; }) +

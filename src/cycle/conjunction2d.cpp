@@ -21,9 +21,9 @@ std::span<const double> Offsets(const ConjunctionModel& model, const Conjunction
   return c.column_offset_m;
 }
 
-/// h(x_i, φ_j) = h_m + Δ_j + s(x_i) at the nodes and x-faces (SPEC §3).
-void ComposeFilm(const ConjunctionModel& model, std::span<const double> offset, double h_min_m,
-                 ConjunctionWorkspace& ws) {
+/// h(x_i, φ_j) = h_m + Δ_j + s(x_i; β_j) at the nodes and x-faces (SPEC §3).
+void ComposeFilm(const ConjunctionModel& model, std::span<const double> offset, std::span<const double> twist,
+                 double h_min_m, ConjunctionWorkspace& ws) {
   const auto& g = model.grid2d();
   const int nx = g.nx(), nphi = g.nphi();
   const auto& s_node = model.profile_node_m();
@@ -32,6 +32,13 @@ void ComposeFilm(const ConjunctionModel& model, std::span<const double> offset, 
   ws.h_face_m.resize(static_cast<std::size_t>(nx - 1) * nphi);
   for (int j = 0; j < nphi; ++j) {
     const double base = h_min_m + offset[j];
+    if (!twist.empty() && twist[j] != 0.0) {
+      // A tilted column: its profile straight into the film arrays.
+      TiltedProfile(model, twist[j], &ws.h_node_m[j * nx], &ws.h_face_m[j * (nx - 1)]);
+      for (int i = 0; i < nx; ++i) ws.h_node_m[j * nx + i] += base;
+      for (int f = 0; f + 1 < nx; ++f) ws.h_face_m[j * (nx - 1) + f] += base;
+      continue;
+    }
     for (int i = 0; i < nx; ++i) ws.h_node_m[j * nx + i] = base + s_node[i];
     for (int f = 0; f + 1 < nx; ++f) ws.h_face_m[j * (nx - 1) + f] = base + s_face[f];
   }
@@ -112,10 +119,37 @@ double FilmSlope(const ConjunctionModel& model, const ConjunctionCondition& c, C
 
 }  // namespace
 
+std::span<const double> Twists(const ConjunctionModel& model, const ConjunctionCondition& c) {
+  if (c.column_twist_rad.empty()) return {};
+  if (static_cast<int>(c.column_twist_rad.size()) != model.grid2d().nphi())
+    throw SolverError("2D conjunction: column_twist_rad needs one value per column (" +
+                      std::to_string(model.grid2d().nphi()) + "), got " + std::to_string(c.column_twist_rad.size()));
+  return c.column_twist_rad;
+}
+
+void TiltedProfile(const ConjunctionModel& model, double beta, double* node, double* face) {
+  // SPEC §3: s(x; β) = s(x) cos β + x sin β, x from the face centre toward
+  // the crankcase; re-zeroed at its lowest node as the untilted profile is.
+  const auto& g = model.grid();
+  const auto& s_node = model.profile_node_m();
+  const auto& s_face = model.profile_face_m();
+  const int nx = g.nodes();
+  const double cb = std::cos(beta), sb = std::sin(beta);
+  double lowest = INFINITY;
+  for (int i = 0; i < nx; ++i) {
+    node[i] = s_node[i] * cb + g.x_m[i] * sb;
+    lowest = std::min(lowest, node[i]);
+  }
+  for (int i = 0; i < nx; ++i) node[i] -= lowest;
+  if (face)
+    for (int f = 0; f + 1 < nx; ++f) face[f] = std::max(0.0, s_face[f] * cb + g.x_face_m[f] * sb - lowest);
+}
+
 ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const ConjunctionCondition& c,
                                          double h_min_m, bool want_slope, ConjunctionWorkspace& ws) {
   const double p_cav = model.problem().reynolds.cavitation_pressure_Pa;
   const std::span<const double> offset = Offsets(model, c);
+  const std::span<const double> twist = Twists(model, c);
   ConjunctionLoads loads;
   double film_slope = 0.0;
   const bool sor = model.reynolds2d_options().method == reynolds::Method2D::kSor;
@@ -125,10 +159,10 @@ ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const Co
     // ends with the solution at h_m (the outputs and the next warm start
     // read it). Relative step 1e-5, well above the solver's resolution.
     const double dh = 1e-5 * h_min_m;
-    ComposeFilm(model, offset, h_min_m + dh, ws);
+    ComposeFilm(model, offset, twist, h_min_m + dh, ws);
     const auto r = Solve(model, c, ws);
     loads.solves = 2;
-    ComposeFilm(model, offset, h_min_m, ws);
+    ComposeFilm(model, offset, twist, h_min_m, ws);
     if (r.converged) {
       const double w_plus = MeanFilmLoad(model, ws);
       loads.reynolds = Solve(model, c, ws);
@@ -137,7 +171,7 @@ ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const Co
       loads.reynolds = Solve(model, c, ws);
     }
   } else {
-    ComposeFilm(model, offset, h_min_m, ws);
+    ComposeFilm(model, offset, twist, h_min_m, ws);
     loads.reynolds = Solve(model, c, ws);
     if (want_slope && loads.reynolds.converged) film_slope = FilmSlope(model, c, ws);
   }
@@ -154,11 +188,34 @@ ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const Co
 double AsperityLoad2D(const ConjunctionModel& model, const ConjunctionCondition& c, double h_min_m,
                       double interference_m, double* slope_N_per_m2, std::vector<double>* column_N_per_m) {
   const std::span<const double> offset = Offsets(model, c);
+  const std::span<const double> twist = Twists(model, c);
   double asperity = 0.0, asperity_slope = 0.0;
   if (column_N_per_m) column_N_per_m->assign(model.grid2d().nphi(), 0.0);
+  const auto& asp = model.asperity();
+  const auto& x = model.grid();
+  const int nx = x.nodes();
+  const double cutoff = asp.negligible_contact_film_m();
+  thread_local std::vector<double> tilted;
   for (int j : model.ring_columns()) {
-    double a, da;
-    model.face_asperity_load().Evaluate(h_min_m + offset[j] - interference_m, &a, &da);
+    double a = 0.0, da = 0.0;
+    const double base = h_min_m + offset[j] - interference_m;
+    if (!twist.empty() && twist[j] != 0.0) {
+      // The face's table is for the untilted profile: a tilted column is
+      // summed node by node (trapezoid rule, as the table's nodes).
+      if (base < cutoff) {
+        tilted.resize(nx);
+        TiltedProfile(model, twist[j], tilted.data(), nullptr);
+        for (int i = 0; i < nx; ++i) {
+          const double h = base + tilted[i];
+          if (h >= cutoff) continue;
+          const double w = (i == 0 || i == nx - 1) ? 0.5 * x.dx_m : x.dx_m;
+          a += w * asp.Pressure_Pa(h);
+          da += w * asp.PressureDerivative_Pa_m(h);
+        }
+      }
+    } else {
+      model.face_asperity_load().Evaluate(base, &a, &da);
+    }
     if (column_N_per_m) (*column_N_per_m)[j] = a;
     asperity += a;
     asperity_slope += da;
@@ -176,6 +233,7 @@ ConjunctionOutputs EvaluateConjunctionOutputs2D(const ConjunctionModel& model, c
   ConjunctionWorkspace& col = *ws.column;
   const double h_min = ws.last_h_min_m;
   const std::span<const double> offset = Offsets(model, c);
+  const std::span<const double> twist = Twists(model, c);
   ws.column_min_film_m.resize(g.nphi());
   for (int j = 0; j < g.nphi(); ++j) ws.column_min_film_m[j] = h_min + offset[j];
   // The column of the minimum film reports the cavitation positions.
@@ -193,6 +251,7 @@ ConjunctionOutputs EvaluateConjunctionOutputs2D(const ConjunctionModel& model, c
     col.h_node_m.assign(ws.h_node_m.begin() + j * nx, ws.h_node_m.begin() + (j + 1) * nx);
     col.h_face_m.assign(ws.h_face_m.begin() + j * (nx - 1), ws.h_face_m.begin() + (j + 1) * (nx - 1));
     reynolds::ExtractColumn(g, ws.reynolds2d, j, col.reynolds);
+    col.tilted_profile = !twist.empty() && twist[j] != 0.0;
     if (jfo)  // the Couette shear acts on the transported θ (SPEC §5)
       col.jfo.theta.assign(ws.jfo2d.theta.begin() + j * nx, ws.jfo2d.theta.begin() + (j + 1) * nx);
     const ConjunctionOutputs o = EvaluateSliceOutputs(model, c, col);

@@ -11,7 +11,16 @@ namespace ringsim::cycle {
 /// acts as flooded there (robustness sweep, docs/reliability.md) [m/s].
 inline constexpr double kDeadCentreSpeed_m_s = 1e-9;
 
-/// The film h(x, φ) = h_m + s(x) + Δ(φ_j) solved by the 2D Reynolds solver;
+/// β_j of this solve (empty: no twist); throws SolverError for a wrong size.
+std::span<const double> Twists(const ConjunctionModel& model, const ConjunctionCondition& c);
+
+/// The face profile tilted by the twist β (SPEC §3) at the film nodes:
+/// s_i cos β + x_i sin β − min over the nodes (≥ 0, so h_m + Δ_j stays the
+/// column's minimum film). `node_m` must have the grid's nodes; `face_m`
+/// (x-faces, clamped ≥ 0) may be null. β = 0 gives profile_node_m() exactly.
+void TiltedProfile(const ConjunctionModel& model, double twist_rad, double* node_m, double* face_m);
+
+/// The film h(x, φ) = h_m + s(x; β_j) + Δ(φ_j) solved by the 2D Reynolds solver;
 /// loads are means per unit circumferential length over the ring's columns.
 ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const ConjunctionCondition& c,
                                          double h_min_m, bool want_slope, ConjunctionWorkspace& ws);

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "conjunction2d.hpp"
 #include "ringsim/common/input_error.hpp"
 #include "ringsim/ring/section_properties.hpp"
 
@@ -97,6 +98,46 @@ ElasticCoupling::ElasticCoupling(const ConjunctionModel& model, double dt_s)
     w_ring_.row(r) = basis.w().row(ring_cols_[r]).head(m);
     length_ring_(r) = basis.column_length_m()(ring_cols_[r]);
   }
+  // Twist: only with out-of-plane modes (otherwise the step is the in-plane
+  // coupling alone, bit for bit).
+  twist_ = p.ring.structure.out_of_plane_modes > 0;
+  half_radial_m_ = 0.5 * p.ring.radial_width_m;
+  if (twist_) {
+    beta_.assign(nphi, 0.0);
+    m_t_.setZero(nphi);
+    const int n_out = basis.size() - m;
+    b_ring_.resize(n, n_out);
+    for (int r = 0; r < n; ++r) b_ring_.row(r) = basis.beta().row(ring_cols_[r]);
+  }
+}
+
+void ElasticCoupling::TwistMoments(const ConjunctionWorkspace& ws, Eigen::VectorXd& m) const {
+  // Moment about the section's centroid, along +β (SPEC §3: β > 0 opens the
+  // film toward the crankcase side, x > 0), per unit face length:
+  //   film and asperity pressure pushing the face inward at x from the face
+  //   centre: ∫ (p + p_a − p_cav) x dx (p_cav: the constant part has no
+  //   moment on the symmetric face; it only saves roundoff);
+  //   friction f along +x on the face, a/2 outward of the centroid: (a/2) f.
+  // Uniform gas pressures on the flanks and the back of the rectangular
+  // section have their resultants through the centroid: no moment.
+  const auto& g = model_.grid();
+  const int nx = g.nodes();
+  const auto& p = ws.reynolds2d.p_Pa;
+  const auto& asp = model_.asperity();
+  const double cutoff = asp.negligible_contact_film_m();
+  const double p_cav = model_.problem().reynolds.cavitation_pressure_Pa;
+  const double delta = ws.asperity_interference_m;
+  m.setZero(static_cast<Eigen::Index>(model_.grid2d().nphi()));
+  for (int j : ring_cols_) {
+    double sum = 0.0;
+    for (int i = 0; i < nx; ++i) {
+      const double h = ws.h_node_m[j * nx + i] - delta;
+      const double pa = h < cutoff ? asp.Pressure_Pa(h) : 0.0;
+      const double w = (i == 0 || i == nx - 1) ? 0.5 * g.dx_m : g.dx_m;
+      sum += w * (p[j * nx + i] - p_cav + pa) * g.x_m[i];
+    }
+    m(j) = face_to_axis_ * (sum + half_radial_m_ * friction_N_per_m_);
+  }
 }
 
 void ElasticCoupling::NetLoads(const ConjunctionWorkspace& ws) {
@@ -116,10 +157,11 @@ void ElasticCoupling::NetLoads(const ConjunctionWorkspace& ws) {
 }
 
 void ElasticCoupling::Deflect() {
+  const Eigen::VectorXd& m = twist_ ? m_t_ : empty_;
   if (started_)
-    ring_.TrialStep(q_r_, empty_, empty_, empty_, &rws_);
+    ring_.TrialStep(q_r_, empty_, empty_, m, &rws_);
   else
-    ring_.Start(q_r_, empty_, empty_, empty_, &rws_);  // at rest, in static equilibrium
+    ring_.Start(q_r_, empty_, empty_, m, &rws_);  // at rest, in static equilibrium
   for (std::size_t j = 0; j < target_.size(); ++j) target_[j] = bore_m_[j] - rws_.w(static_cast<Eigen::Index>(j));
   ShiftToMinimumZero(ring_cols_, target_);
 }
@@ -219,6 +261,97 @@ Eigen::VectorXd ElasticCoupling::ModesFromOffset() const {
 
 CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, double h_guess_m,
                                       ConjunctionWorkspace& ws) {
+  if (!twist_) return StepInPlane(c, applied, h_guess_m, ws);
+  // Twist (SPEC §3, §6): an outer Newton iteration on β around the in-plane
+  // coupling. At the β in use: the in-plane coupling converges Δ and h_m;
+  // the film's twisting moments load the out-of-plane modes (the same
+  // integrator step) → β'; stop when max |β' − β| ≤ twist_tolerance.
+  // Otherwise F(β) = β − β'(β) = 0 by Newton with the film's twist
+  // stiffness per column, k_j = −dm_j/dβ (one extra solve at a uniform
+  // tilt), as diagonal and the ring's out-of-plane step compliance exactly:
+  // F' = I + B diag(c) Bᵀ diag(ℓ k) (B the kept β shapes), by Woodbury.
+  const auto& spec = model_.problem().ring.structure;
+  const int n = static_cast<int>(ring_cols_.size()), m_in = static_cast<int>(w_ring_.cols());
+  const int n_out = static_cast<int>(b_ring_.cols());
+  const double b_half = 0.5 * model_.face_width_m();
+  CouplingSummary total;
+  double h = h_guess_m;
+  Eigen::VectorXd m_probe;
+  std::vector<double> probe(beta_.size());
+  for (int outer = 1;; ++outer) {
+    c.column_twist_rad = beta_;
+    CouplingSummary s = StepInPlane(c, applied, h, ws);
+    s.iterations += total.iterations;
+    s.reynolds_solves += total.reynolds_solves;
+    s.twist_iterations = outer;
+    total = s;
+    if (!s.converged) return total;
+    h = s.balance.h_min_m;
+    TwistMoments(ws, m_t_);
+    Deflect();  // the in-plane answer is unchanged (q_r the same): this adds β'
+    double change = 0.0;
+    for (int j : ring_cols_) change = std::max(change, std::abs(rws_.beta(j) - beta_[j]));
+    total.twist_change_rad = change;
+    if (change <= spec.twist_tolerance_rad) break;
+    if (outer >= spec.max_coupling_iterations) {
+      std::ostringstream os;
+      os << "elastic coupling: twist did not converge in " << outer << " updates: max |change of beta| = " << change
+         << " rad > tolerance " << spec.twist_tolerance_rad << " rad";
+      total.converged = false;
+      total.message = os.str();
+      return total;
+    }
+    // Film twist stiffness per column: the moment's change under a uniform
+    // extra tilt that moves the face edges by 1e-3 h_m.
+    const double dbeta = 1e-3 * h / b_half;
+    for (std::size_t j = 0; j < beta_.size(); ++j) probe[j] = beta_[j] + dbeta;
+    c.column_offset_m = offset_;
+    c.column_twist_rad = probe;
+    const ConjunctionLoads shifted = SolveConjunctionLoads(model_, c, h, false, ws);
+    total.reynolds_solves += shifted.solves;
+    TwistMoments(ws, m_probe);
+    Eigen::VectorXd r(n), k(n);
+    for (int i = 0; i < n; ++i) {
+      const int j = ring_cols_[i];
+      r(i) = rws_.beta(j) - beta_[j];
+      k(i) = std::max(0.0, -(m_probe(j) - m_t_(j)) / dbeta);
+    }
+    Eigen::VectorXd d = r;
+    if (n_out > 0 && k.sum() > 0.0) {
+      Eigen::VectorXd cc(n_out);
+      for (int q = 0; q < n_out; ++q) {
+        const double w = ring_.basis().omega_rad_s()(m_in + q);
+        cc(q) = started_ ? ring_.integrator().compliance()(m_in + q) : (w > 0.0 ? 1.0 / (w * w) : 0.0);
+      }
+      const Eigen::MatrixXd A = cc.asDiagonal() * b_ring_.transpose() * length_ring_.cwiseProduct(k).asDiagonal();
+      const Eigen::MatrixXd small = Eigen::MatrixXd::Identity(n_out, n_out) + A * b_ring_;
+      d -= b_ring_ * small.partialPivLu().solve(A * r);
+    }
+    // Trust region: no column's face edge moves by more than half its film.
+    double t = spec.coupling_relaxation;
+    for (int i = 0; i < n; ++i) {
+      const double film = h + offset_[ring_cols_[i]];
+      if (std::abs(d(i)) * b_half > 0.5 * film) t = std::min(t, 0.5 * film / (std::abs(d(i)) * b_half));
+    }
+    for (std::size_t j = 0; j < beta_.size(); ++j) beta_[j] = rws_.beta(static_cast<Eigen::Index>(j));  // gap: the ring's
+    for (int i = 0; i < n; ++i) beta_[ring_cols_[i]] = beta_[ring_cols_[i]] - r(i) + t * d(i);
+  }
+  // The accepted twist: β in use (the film in ws), the ring's answer within
+  // the tolerance (committed).
+  double sum = 0.0, length = 0.0, most = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const int j = ring_cols_[i];
+    sum += length_ring_(i) * beta_[j];
+    length += length_ring_(i);
+    most = std::max(most, std::abs(beta_[j]));
+  }
+  total.twist_mean_rad = length > 0.0 ? sum / length : 0.0;
+  total.twist_max_abs_rad = most;
+  return total;
+}
+
+CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double applied, double h_guess_m,
+                                             ConjunctionWorkspace& ws) {
   const auto& spec = model_.problem().ring.structure;
   CouplingSummary s;
   std::vector<double> loads(offset_.size()), stiffness(offset_.size());

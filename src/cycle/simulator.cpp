@@ -266,6 +266,7 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
         if (elastic) {
           coupled = elastic->Step(c, applied, guess, ws);
           c.column_offset_m = elastic->offsets();  // the outputs see the accepted film
+          c.column_twist_rad = elastic->twists();  // and its twist (empty without out-of-plane modes)
           bal = coupled.balance;
           solves += coupled.reynolds_solves;
           couplings += coupled.iterations;
@@ -343,6 +344,11 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
         row.delta_max_m = coupled.delta_max_m;
         row.ring_deflection_min_m = coupled.deflection_min_m;
         row.ring_deflection_max_m = coupled.deflection_max_m;
+        // SPEC §7 β: the ℓ-weighted mean twist over the ring's columns (0
+        // without out-of-plane modes); the friction's moment enters the
+        // next step (ElasticCoupling::SetFriction).
+        row.twist_rad = coupled.twist_mean_rad;
+        elastic->SetFriction(out.friction_viscous_N_per_m + out.friction_boundary_N_per_m);
         elastic->Commit();
       } else if (model.two_d()) {  // the rigid ring: Δ is the bore deviation
         row.delta_min_m = INFINITY;

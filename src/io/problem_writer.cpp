@@ -183,6 +183,7 @@ std::string ToToml(const cycle::Problem& p, const std::string& relative_to) {
   w.Si("coupling_tolerance_nm", st.coupling_tolerance_m, kNano);
   w.Int("max_coupling_iterations", st.max_coupling_iterations);
   w.Si("coupling_relaxation", st.coupling_relaxation, kSame);
+  w.Si("twist_tolerance_urad", st.twist_tolerance_rad, kMicro);
 
   w.Section("liner");
   w.Si("temperature_tdc_C", p.liner.temperature_tdc_K, kCelsius);

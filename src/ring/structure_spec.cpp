@@ -57,6 +57,8 @@ bool RingStructureSpec::IsValid(std::string* why) const {
     return validation::RejectField(why, "max_coupling_iterations", max_coupling_iterations, "must be >= 1");
   if (!(coupling_relaxation > 0.0 && coupling_relaxation <= 1.0))
     return validation::RejectField(why, "coupling_relaxation", coupling_relaxation, "must be in (0, 1]");
+  if (!(std::isfinite(twist_tolerance_rad) && twist_tolerance_rad > 0.0))
+    return validation::RejectField(why, "twist_tolerance_rad", twist_tolerance_rad, "must be > 0");
   return true;
 }
 

@@ -85,6 +85,10 @@ struct ConjunctionCondition {
   /// offsets; the elastic ring gives Δ(φ, t) = bore − ring deflection
   /// (SPEC §3, §6). Empty: ConjunctionModel::column_offset_m().
   std::span<const double> column_offset_m;
+  /// 2D: the ring's twist β_j of each column [rad] (size n_phi), tilting the
+  /// face: s_j(x) = s(x) cos β_j + x sin β_j, re-zeroed to min 0 over the
+  /// face (SPEC §3; the elastic ring's out-of-plane modes). Empty: no twist.
+  std::span<const double> column_twist_rad;
 };
 
 /// Loads per unit circumferential length at one h_m.
@@ -144,6 +148,10 @@ struct ConjunctionWorkspace {
   std::vector<double> column_load_N_per_m;  ///< 2D: ∫ p dx per column, absolute [N/m]
   std::vector<double> column_asperity_N_per_m;  ///< 2D: asperity load per column [N/m]
   std::vector<double> column_min_film_m;    ///< 2D: minimum film of each column [m]
+  /// 2D with twist: the film of this slice is not h_m + s(x) (a tilted
+  /// column), so its asperity load is summed node by node instead of read
+  /// from the face's table (EvaluateSliceOutputs).
+  bool tilted_profile = false;
   std::unique_ptr<ConjunctionWorkspace> column;  ///< 2D: one column as a 1D conjunction
 };
 

@@ -42,6 +42,11 @@ struct CouplingSummary {
   /// min 0) at the accepted step [m].
   double delta_min_m = 0.0, delta_max_m = 0.0;
   double deflection_min_m = 0.0, deflection_max_m = 0.0;  ///< of w over the ring's columns [m]
+  /// Twist (out_of_plane_modes > 0): the ℓ-weighted mean of β_j over the
+  /// ring's columns, and its extreme |β_j| [rad]; 0 without twist.
+  double twist_mean_rad = 0.0, twist_max_abs_rad = 0.0;
+  int twist_iterations = 0;   ///< twist updates (outer iterations) of the step [-]
+  double twist_change_rad = 0.0;  ///< max |β'_j − β_j| of the accepted state [rad]
   std::string message;        ///< why it stopped, when not converged
 };
 
@@ -61,12 +66,25 @@ class ElasticCoupling {
   CouplingSummary Step(ConjunctionCondition c, double applied_N_per_m, double h_guess_m, ConjunctionWorkspace& ws);
   /// Accepts the last Step as the state at this crank angle.
   void Commit();
+  /// The friction force on the ring per unit face length along +x [N/m]
+  /// of the last accepted step: its lever (half the radial width, face to
+  /// centroid) adds a twisting moment to the next steps (lagged one step).
+  void SetFriction(double friction_N_per_m) { friction_N_per_m_ = friction_N_per_m; }
+  /// β_j of the last Step [rad] (empty without out-of-plane modes).
+  std::span<const double> twists() const { return beta_; }
+  /// The twisting moment per unit neutral-axis length at every column of
+  /// the film in `ws` (condition `c`, film offsets and twists as composed
+  /// there) and the lagged friction: into m [N·m/m] (zero in the gap).
+  void TwistMoments(const ConjunctionWorkspace& ws, Eigen::VectorXd& m) const;
 
   /// Δ_j of the last Step (≥ 0, min 0 over the ring's columns) [m].
   std::span<const double> offsets() const { return offset_; }
   const ring::ElasticRing& ring() const { return ring_; }
 
  private:
+  /// The in-plane coupling at the twist in c.column_twist_rad.
+  CouplingSummary StepInPlane(ConjunctionCondition c, double applied_N_per_m, double h_guess_m,
+                              ConjunctionWorkspace& ws);
   void NetLoads(const ConjunctionWorkspace& ws);
   void Deflect();
   /// Radial balance at Δ (offsets()), the ring's answer and the mismatch
@@ -95,6 +113,13 @@ class ElasticCoupling {
   Eigen::VectorXd q_r_, empty_;    ///< net radial load per neutral-axis length [N/m]
   Eigen::MatrixXd w_ring_;         ///< in-plane mode shapes w at the ring's columns
   Eigen::VectorXd length_ring_;    ///< ℓ at the ring's columns [m]
+  // Twist (SPEC §3, §6): active with out-of-plane modes.
+  bool twist_ = false;
+  double half_radial_m_ = 0.0;     ///< a/2: lever of the face friction about the centroid [m]
+  double friction_N_per_m_ = 0.0;  ///< last accepted step's friction along +x [N/m]
+  std::vector<double> beta_;       ///< β_j in use [rad]
+  Eigen::VectorXd m_t_;            ///< twisting moment per neutral-axis length [N·m/m]
+  Eigen::MatrixXd b_ring_;         ///< out-of-plane mode shapes β at the ring's columns
 };
 
 }  // namespace ringsim::cycle

@@ -40,6 +40,9 @@ struct RingStructureSpec {
   double coupling_tolerance_m = 1e-9;      ///< max |Δ_j change| of a converged step [m]
   int max_coupling_iterations = 30;        ///< film ↔ ring iterations per crank step [-]
   double coupling_relaxation = 1.0;        ///< factor on each (Newton) update of Δ, (0, 1] [-]
+  /// Twist (out_of_plane_modes > 0): the step is converged when no ring
+  /// column's twist β_j differs from the ring's answer by more than this [rad].
+  double twist_tolerance_rad = 1e-6;
   // The gap ([ring] gap_width_mm) and the bore shape ([bore]) belong to the
   // whole problem (the 2D film uses them too): cycle::RingSpec::gap_width_m,
   // cycle::BoreSpec.
