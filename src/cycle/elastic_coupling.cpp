@@ -277,7 +277,10 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
   CouplingSummary total;
   double h = h_guess_m;
   Eigen::VectorXd m_probe;
-  std::vector<double> probe(beta_.size());
+  std::vector<double> probe(beta_.size()), beta_base(beta_.size()), beta_step(beta_.size());
+  double accepted_change = INFINITY, fraction = 1.0;
+  int halvings = 0;
+  const double crown = *std::max_element(model_.profile_node_m().begin(), model_.profile_node_m().end());
   for (int outer = 1;; ++outer) {
     c.column_twist_rad = beta_;
     CouplingSummary s = StepInPlane(c, applied, h, ws);
@@ -293,6 +296,14 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
     for (int j : ring_cols_) change = std::max(change, std::abs(rws_.beta(j) - beta_[j]));
     total.twist_change_rad = change;
     if (change <= spec.twist_tolerance_rad) break;
+    if (outer < spec.max_coupling_iterations && change >= accepted_change && halvings < kMaxHalvings) {
+      // No descent: withdraw the update and halve it (β is the film's; the
+      // ring's answer is recomputed at the next pass).
+      ++halvings;
+      fraction *= 0.5;
+      for (std::size_t j = 0; j < beta_.size(); ++j) beta_[j] = beta_base[j] + fraction * beta_step[j];
+      continue;
+    }
     if (outer >= spec.max_coupling_iterations) {
       std::ostringstream os;
       os << "elastic coupling: twist did not converge in " << outer << " updates: max |change of beta| = " << change
@@ -327,14 +338,22 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
       const Eigen::MatrixXd small = Eigen::MatrixXd::Identity(n_out, n_out) + A * b_ring_;
       d -= b_ring_ * small.partialPivLu().solve(A * r);
     }
-    // Trust region: no column's face edge moves by more than half its film.
-    double t = spec.coupling_relaxation;
+    // Trust region: the tilt moves no column's face edge by more than half
+    // its film plus a tenth of the crown (the tilted profile is re-zeroed,
+    // so a tilt moves the film's shape, not its minimum).
+    double t = 1.0;
     for (int i = 0; i < n; ++i) {
-      const double film = h + offset_[ring_cols_[i]];
-      if (std::abs(d(i)) * b_half > 0.5 * film) t = std::min(t, 0.5 * film / (std::abs(d(i)) * b_half));
+      const double allowed = 0.5 * (h + offset_[ring_cols_[i]]) + 0.1 * crown;
+      if (std::abs(d(i)) * b_half > allowed) t = std::min(t, allowed / (std::abs(d(i)) * b_half));
     }
-    for (std::size_t j = 0; j < beta_.size(); ++j) beta_[j] = rws_.beta(static_cast<Eigen::Index>(j));  // gap: the ring's
-    for (int i = 0; i < n; ++i) beta_[ring_cols_[i]] = beta_[ring_cols_[i]] - r(i) + t * d(i);
+    accepted_change = change;
+    halvings = 0;
+    fraction = spec.coupling_relaxation;
+    beta_base = beta_;
+    for (std::size_t j = 0; j < beta_.size(); ++j)  // gap columns: toward the ring's (nearer end's) β
+      beta_step[j] = rws_.beta(static_cast<Eigen::Index>(j)) - beta_[j];
+    for (int i = 0; i < n; ++i) beta_step[ring_cols_[i]] = t * d(i);
+    for (std::size_t j = 0; j < beta_.size(); ++j) beta_[j] = beta_base[j] + fraction * beta_step[j];
   }
   // The accepted twist: β in use (the film in ws), the ring's answer within
   // the tolerance (committed).

@@ -145,6 +145,10 @@ TEST(Twist, SymmetricFaceHasNoTwistAndAnOffsetCrownTwistsTowardItsMoment) {
 
 TEST(Twist, FiredCycleWithOutOfPlaneModesIsPeriodicAndTwists) {
   Problem p = io::LoadProblem(kSeed);
+  // Newmark keeps the stiff rolling mode (6.6 kHz, ωΔt ≈ 18 at 4°) ringing
+  // with little dissipation: h_m(0°) settles to within ~9 nm from cycle to
+  // cycle, not the default 1 nm (docs/theory.md, "Twist").
+  p.cycle.periodic_tolerance_m = 1e-8;
   p.reynolds.nodes = 30;
   p.cycle.crank_step_deg = 4.0;
   p.film.dimension = FilmDimension::k2D;
@@ -162,12 +166,13 @@ TEST(Twist, FiredCycleWithOutOfPlaneModesIsPeriodicAndTwists) {
     hi = std::max(hi, s.twist_rad);
     sum += s.twist_rad;
   }
+  std::printf("periodic error %.3g m, %s\n", r.summary.periodic_error_m, r.summary.message.c_str());
   std::printf("fired cycle with twist: beta mean %.4e rad over the cycle, %.4e..%.4e rad; %.2f coupling "
               "iterations per step (at most %d); FMEP %.2f Pa; %d cycles\n",
               sum / r.steps.size(), lo, hi, r.summary.mean_coupling_iterations, r.summary.max_coupling_iterations,
               r.summary.fmep_Pa, r.summary.cycles_to_periodic);
   EXPECT_GT(std::max(std::abs(lo), std::abs(hi)), 1e-6);
-  EXPECT_LT(std::max(std::abs(lo), std::abs(hi)), 1e-2);
+  EXPECT_LT(std::max(std::abs(lo), std::abs(hi)), 0.05);  // no groove flank holds it (docs)
 }
 
 }  // namespace
