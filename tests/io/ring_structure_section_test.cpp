@@ -42,7 +42,7 @@ TEST(RingStructureSection, ReadsEveryKeyInSi) {
                                             "damping_ratio = 0.05\n"
                                             "integrator = \"quasi_static\"\n"
                                             "coupling_tolerance_nm = 2.5\nmax_coupling_iterations = 7\n"
-                                            "coupling_relaxation = 0.5\n",
+                                            "coupling_relaxation = 0.5\ntwist_tolerance_urad = 3\n",
                                             "\"elastic\""),
                               "ok.toml", kDataDir);
   const auto& s = p.ring.structure;
@@ -55,15 +55,18 @@ TEST(RingStructureSection, ReadsEveryKeyInSi) {
   EXPECT_DOUBLE_EQ(s.coupling_tolerance_m, 2.5e-9);
   EXPECT_EQ(s.max_coupling_iterations, 7);
   EXPECT_EQ(s.coupling_relaxation, 0.5);
+  EXPECT_DOUBLE_EQ(s.twist_tolerance_rad, 3e-6);
 }
 
 TEST(RingStructureSection, WrittenBackTheSame) {
-  const auto a = ParseProblem(WithStructure("elements = 48\ndamping_ratio = 0.01\n", "\"elastic\""),
+  const auto a = ParseProblem(WithStructure("elements = 48\ndamping_ratio = 0.01\ntwist_tolerance_urad = 2\n",
+                                            "\"elastic\""),
                               "ok.toml", kDataDir);
   const auto b = ParseProblem(ToToml(a), "back.toml", kDataDir);
   EXPECT_EQ(b.ring.structure.model, ring::RingModel::kElastic);
   EXPECT_EQ(b.ring.structure.elements, 48);
   EXPECT_EQ(b.ring.structure.damping_ratio, 0.01);
+  EXPECT_DOUBLE_EQ(b.ring.structure.twist_tolerance_rad, 2e-6);
 }
 
 TEST(RingStructureSection, BadValuesNameFileLineAndKey) {
@@ -72,6 +75,7 @@ TEST(RingStructureSection, BadValuesNameFileLineAndKey) {
   ExpectRejected(WithStructure("elements = 8\n"), 16, {"bad.toml:16: ring.structure.elements", ">= 12"});
   ExpectRejected(WithStructure("elements = 72.5\n"), 16, {"bad.toml:16: ring.structure.elements"});
   ExpectRejected(WithStructure("damping_ratio = 1\n"), 16, {"bad.toml:16: ring.structure.damping_ratio", "[0, 1)"});
+  ExpectRejected(WithStructure("twist_tolerance_urad = 0\n"), 16, {"bad.toml:16: ring.structure.twist_tolerance_urad"});
   ExpectRejected(WithStructure("gap_at_bore_mm = 0\n"), 16, {"bad.toml:16: ring.structure.gap_at_bore_mm"});
   ExpectRejected(WithStructure("integrator = \"euler\"\n"), 16,
                  {"bad.toml:16: ring.structure.integrator: unknown value \"euler\"; allowed values are \"newmark\", "
