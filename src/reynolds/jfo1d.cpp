@@ -620,7 +620,6 @@ FilmLoadResult SolveJfo1DWithLoad(const Grid1D& g, const lubricant::Lubricant& o
   detail::UpdateThinning(oil, in, ws);  // factor 1 (no shear thinning): independent of h
   detail::BeginProperties(oil, iso, ws);
   const double tol = std::max(opt.tolerance, 1e-11);
-  const double applied = bal.applied_N_per_m;
   double h = std::clamp(h_guess_m, bal.min_film_m, bal.max_film_m);
   double slope = NAN;
   for (int it = 0; it < bal.max_iterations; ++it) {
@@ -652,13 +651,8 @@ FilmLoadResult SolveJfo1DWithLoad(const Grid1D& g, const lubricant::Lubricant& o
       active += jws.full[i] ? 0 : 1;
     }
     const double film = FilmLoad(g, ws.p_Pa, 0.0);
-    double w_a, dw_a;
-    bal.asperity(bal.asperity_context, h, &w_a, &dw_a);
-    const double residual = film + w_a - applied;
-    r.h_min_m = h;
-    r.film_N_per_m = film;
-    r.asperity_N_per_m = w_a;
-    r.relative_residual = std::abs(residual) / applied;
+    double dw_a;
+    const double residual = RecordLoadBalance(bal, h, film, r, &dw_a);
     r.reynolds.iterations = it;
     r.reynolds.active_nodes = active;
     r.reynolds.change = r_max;

@@ -533,7 +533,6 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
   UpdateThinning(oil, in, ws);  // factor 1 (no shear thinning): independent of h
   detail::BeginProperties(oil, iso, ws);
   const double dx = g.dx_m;
-  const double applied = bal.applied_N_per_m;
   const double p_scale0 = std::max({std::abs(in.p_combustion_Pa - in.p_crankcase_Pa),
                                     1e-2 * std::max({p_cav, in.p_combustion_Pa, in.p_crankcase_Pa}),
                                     1.0});
@@ -554,13 +553,8 @@ FilmLoadResult SolveReynoldsWithLoad(const Grid1D& g, const lubricant::Lubricant
     double film = 0.5 * (ws.p_Pa[0] + ws.p_Pa[n - 1]);
     for (int i = 1; i + 1 < n; ++i) film += ws.p_Pa[i];
     film *= dx;
-    double w_a, dw_a;
-    bal.asperity(bal.asperity_context, h, &w_a, &dw_a);
-    const double residual = film + w_a - applied;
-    r.h_min_m = h;
-    r.film_N_per_m = film;
-    r.asperity_N_per_m = w_a;
-    r.relative_residual = std::abs(residual) / applied;
+    double dw_a;
+    const double residual = RecordLoadBalance(bal, h, film, r, &dw_a);
     r.reynolds.iterations = it;
     r.reynolds.active_nodes = active;
     if (!test.finite || !std::isfinite(residual)) break;

@@ -9,6 +9,7 @@
 // right-hand sides of one Thomas pass. Every iteration costs one evaluation
 // of the film, where solving Reynolds to convergence at each h_m of a
 // Newton iteration on h_m costs two or more.
+#include <cmath>
 #include <span>
 #include <vector>
 
@@ -42,6 +43,22 @@ struct FilmLoadResult {
   double relative_residual = 0.0;  ///< |∫p dx + W_a − applied| / applied
   Reynolds1DSummary reynolds;
 };
+
+/// One bordered iteration's load balance at h_m = h with the film load
+/// ∫ p dx: records h, the film and asperity loads and the relative residual
+/// in r, and returns the residual ∫ p dx + W_a − applied [N/m]; *asperity_slope
+/// receives dW_a/dh_m. Shared by both bordered iterations below.
+inline double RecordLoadBalance(const FilmLoadBalance& bal, double h, double film_N_per_m, FilmLoadResult& r,
+                                double* asperity_slope) {
+  double w_a;
+  bal.asperity(bal.asperity_context, h, &w_a, asperity_slope);
+  const double residual = film_N_per_m + w_a - bal.applied_N_per_m;
+  r.h_min_m = h;
+  r.film_N_per_m = film_N_per_m;
+  r.asperity_N_per_m = w_a;
+  r.relative_residual = std::abs(residual) / bal.applied_N_per_m;
+  return residual;
+}
 
 /// Solves for p and h_m from the guess h_guess_m and the pressures in ws
 /// (warm or not). `input` gives the condition; its film spans must view
