@@ -1,10 +1,12 @@
 // Issue 3 target: a full 2D JFO cycle at 0.5° (200 × 180 film nodes) in
 // ≤ 10 s on this machine. problems/bore_distortion_2d.toml (0.2 mm gap) with
-// a milder bore, 1 µm order 2 and 0.5 µm order 4: the shipped 2 + 1 µm has
-// no radial balance at firing TDC for a rigid ring with JFO (the load sits
-// on two short arcs). At the target's grid and step (Args {200, 180}) and
-// at coarser grids for the growth with the node count; Swift–Stieber 2D
-// beside it.
+// a bore of 0.2 µm order 2 and 0.1 µm order 4: a rigid ring in the shipped
+// 1 + 0.5 µm bore rides on two short arcs at firing TDC, where its film
+// falls to 11–14 nm and the pressure to 4–5 GPa on this grid (the balance
+// then fails or the Houpert viscosity runs away; docs/theory.md, "JFO in 2D
+// and the radial balance in one iteration"), which times nothing useful.
+// At the target's grid and step (Args {200, 180}) and at coarser grids for
+// the growth with the node count; Swift–Stieber 2D beside it.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -17,7 +19,7 @@ namespace {
 void RunCycle2D(benchmark::State& state, ringsim::reynolds::Cavitation cavitation) {
   ringsim::cycle::Problem p = ringsim::io::LoadProblem(RINGSIM_PROBLEMS_DIR "/bore_distortion_2d.toml");
   p.reynolds.cavitation = cavitation;
-  p.bore.cos_m = {1e-6, 0.5e-6};
+  p.bore.cos_m = {0.2e-6, 0.1e-6};
   p.bore.sin_m = {0.0, 0.0};
   p.cycle.crank_step_deg = 0.5;
   p.reynolds.nodes = static_cast<int>(state.range(0));

@@ -65,7 +65,7 @@ void Solve(benchmark::State& state, Method2D method, bool warm,
   std::vector<double> h_alt = c.h;
   for (double& v : h_alt) v *= 1.005;
   SolveReynolds2D(c.grid, c.oil, c.options, c.in, ws);  // pattern analysis outside the timing
-  double iterations = 0.0, n = 0.0, load = 0.0, fraction = 0.0;
+  double iterations = 0.0, krylov = 0.0, n = 0.0, load = 0.0, fraction = 0.0;
   int k = 0;
   for (auto _ : state) {
     if (!warm) ws.warm = false;
@@ -73,6 +73,7 @@ void Solve(benchmark::State& state, Method2D method, bool warm,
     const auto s = SolveReynolds2D(c.grid, c.oil, c.options, c.in, ws);
     if (!s.converged) state.SkipWithError("not converged");
     iterations += s.iterations;
+    krylov += s.krylov_iterations;
     fraction = s.cavitated_fraction();
     n += 1.0;
   }
@@ -81,6 +82,7 @@ void Solve(benchmark::State& state, Method2D method, bool warm,
   SolveReynolds2D(c.grid, c.oil, c.options, c.in, ws);
   load = TotalLoad(c.grid, ws, c.options.cavitation_pressure_Pa);
   state.counters["iterations"] = iterations / n;
+  state.counters["krylov_per_solve"] = krylov / n;
   state.counters["load_N"] = load;
   state.counters["cavitated_fraction"] = fraction;
   state.counters["nodes"] = static_cast<double>(c.grid.size());

@@ -185,6 +185,65 @@ ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const Co
   return loads;
 }
 
+namespace {
+
+struct AsperityContext {
+  const ConjunctionModel* model;
+  const ConjunctionCondition* condition;
+};
+
+void MeanAsperityLoad(const void* context, double h_m, double* load, double* slope) {
+  const auto* a = static_cast<const AsperityContext*>(context);
+  *load = AsperityLoad2D(*a->model, *a->condition, h_m, 0.0, slope, nullptr);
+}
+
+}  // namespace
+
+reynolds::FilmLoadResult SolveFilmWithLoad2D(const ConjunctionModel& model, const ConjunctionCondition& c,
+                                             double applied_N_per_m, double h_guess_m, ConjunctionWorkspace& ws) {
+  reynolds::FilmLoadResult r;
+  const bool flooded = !(c.supply_film_m > 0.0) || std::abs(c.sliding_m_s) <= kDeadCentreSpeed_m_s;
+  if (!Jfo(model) || !flooded || !ws.jfo2d.warm || !ws.reynolds2d.warm) {
+    r.applicable = false;
+    return r;
+  }
+  const CycleOptions& opt = model.problem().cycle;
+  const std::span<const double> offset = Offsets(model, c);
+  const std::span<const double> twist = Twists(model, c);
+  ComposeFilm(model, offset, twist, 0.0, ws);  // the base film: h_m = 0
+  ws.base_node_m = ws.h_node_m;
+  ws.base_face_m = ws.h_face_m;
+  reynolds::FilmLoadBalance bal;
+  bal.s_node_m = ws.base_node_m;
+  bal.s_face_m = ws.base_face_m;
+  bal.applied_N_per_m = applied_N_per_m;
+  bal.min_film_m = opt.min_film_m;
+  bal.max_film_m = opt.max_film_m;
+  bal.load_tolerance = opt.load_tolerance;
+  const AsperityContext context{&model, &c};
+  bal.asperity = &MeanAsperityLoad;
+  bal.asperity_context = &context;
+  ws.inlet_fraction.clear();
+  const double h = std::clamp(h_guess_m, opt.min_film_m, opt.max_film_m);
+  // Warm start moved along d(p, θ)/dh_m of the last solve, as SolveConjunctionLoads.
+  const double dh = h - ws.last_h_min_m;
+  if (ws.last_h_min_m > 0.0 && std::abs(dh) <= 0.25 * ws.last_h_min_m)
+    reynolds::Jfo2DPredictUniformShift(dh, ws.reynolds2d, ws.jfo2d);
+  const auto in = MakeInput(c, ws);
+  r = reynolds::SolveJfo2DWithLoad(model.grid2d(), model.oil(), model.reynolds2d_options(), in, ws.h_node_m,
+                                   ws.h_face_m, h, bal, ws.reynolds2d, ws.jfo2d);
+  if (!r.converged) {
+    ComposeFilm(model, offset, twist, h, ws);  // the film of the entry state
+    return r;
+  }
+  ws.last_h_min_m = r.h_min_m;
+  r.film_N_per_m = MeanFilmLoad(model, ws);  // also the per-column loads for the outputs
+  r.film_gauge_N_per_m = r.film_N_per_m - model.problem().reynolds.cavitation_pressure_Pa * model.face_width_m();
+  double asperity_slope;
+  r.asperity_N_per_m = AsperityLoad2D(model, c, r.h_min_m, 0.0, &asperity_slope, &ws.column_asperity_N_per_m);
+  return r;
+}
+
 double AsperityLoad2D(const ConjunctionModel& model, const ConjunctionCondition& c, double h_min_m,
                       double interference_m, double* slope_N_per_m2, std::vector<double>* column_N_per_m) {
   const std::span<const double> offset = Offsets(model, c);

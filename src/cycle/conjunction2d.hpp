@@ -3,6 +3,7 @@
 // (x, φ)) behind SolveConjunctionLoads / EvaluateConjunctionOutputs, and
 // the 1D slice evaluation that each of its columns reuses.
 #include "ringsim/cycle/conjunction.hpp"
+#include "ringsim/reynolds/film_balance.hpp"
 
 namespace ringsim::cycle {
 
@@ -24,6 +25,17 @@ void TiltedProfile(const ConjunctionModel& model, double twist_rad, double* node
 /// loads are means per unit circumferential length over the ring's columns.
 ConjunctionLoads SolveConjunctionLoads2D(const ConjunctionModel& model, const ConjunctionCondition& c,
                                          double h_min_m, bool want_slope, ConjunctionWorkspace& ws);
+
+/// The 2D JFO film and h_m in one bordered Newton iteration
+/// (reynolds::SolveJfo2DWithLoad) for the load `applied_N_per_m`: the base
+/// film Δ_j + s(x; β_j) of this condition, the flooded inlet, the
+/// asperities without interference. Not applicable (result.applicable =
+/// false): Swift–Stieber, a starved inlet (its θ = 2h_s/h depends on h_m),
+/// or no warm start. On convergence the workspace holds the solution and
+/// its per-column loads, as after SolveConjunctionLoads2D at that h_m;
+/// otherwise it is as on entry.
+reynolds::FilmLoadResult SolveFilmWithLoad2D(const ConjunctionModel& model, const ConjunctionCondition& c,
+                                             double applied_N_per_m, double h_guess_m, ConjunctionWorkspace& ws);
 
 /// Mean asperity load over the ring's columns at h_m with the mean-plane
 /// interference δ [N/m], its slope d/dh_m in *slope; per column in

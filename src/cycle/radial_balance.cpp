@@ -19,13 +19,34 @@ void FaceAsperity(const void* model, double h_m, double* load, double* slope) {
   static_cast<const ConjunctionModel*>(model)->face_asperity_load().Evaluate(h_m, load, slope);
 }
 
+/// The balance of a converged bordered iteration.
+void RecordCombined(const reynolds::FilmLoadResult& r, BalanceSummary& s) {
+  s.converged = true;
+  s.h_min_m = r.h_min_m;
+  s.relative_residual = r.relative_residual;
+  s.iterations = r.evaluations;
+  s.loads.film_N_per_m = r.film_N_per_m;
+  s.loads.film_gauge_N_per_m = r.film_gauge_N_per_m;
+  s.loads.asperity_N_per_m = r.asperity_N_per_m;
+  s.loads.slope_N_per_m2 = r.slope_N_per_m2;
+  s.loads.reynolds = r.reynolds;
+}
+
 /// Film and h_m in one bordered Newton iteration (reynolds/film_balance.hpp);
 /// false when not applicable or not converged (the caller then iterates
 /// on h_m with separate Reynolds solves, as before).
 bool SolveCombined(const ConjunctionModel& model, const ConjunctionCondition& c,
                    double applied_N_per_m, double h_guess_m, ConjunctionWorkspace& ws,
                    BalanceSummary& s) {
-  if (model.two_d()) return false;  // the bordered Newton is 1D (film_balance.hpp)
+  if (model.two_d()) {
+    // 2D: JFO only (conjunction2d.hpp SolveFilmWithLoad2D).
+    const reynolds::FilmLoadResult r = SolveFilmWithLoad2D(model, c, applied_N_per_m, h_guess_m, ws);
+    if (!r.applicable) return false;
+    s.reynolds_solves += r.evaluations;
+    if (!r.converged) return false;
+    RecordCombined(r, s);
+    return true;
+  }
   const CycleOptions& opt = model.problem().cycle;
   const auto& g = model.grid();
   const int n = g.nodes();
@@ -71,15 +92,7 @@ bool SolveCombined(const ConjunctionModel& model, const ConjunctionCondition& c,
     ws.last_h_min_m = r.h_min_m;
     if (!r.converged) return false;
   }
-  s.converged = true;
-  s.h_min_m = r.h_min_m;
-  s.relative_residual = r.relative_residual;
-  s.iterations = r.evaluations;
-  s.loads.film_N_per_m = r.film_N_per_m;
-  s.loads.film_gauge_N_per_m = r.film_gauge_N_per_m;
-  s.loads.asperity_N_per_m = r.asperity_N_per_m;
-  s.loads.slope_N_per_m2 = r.slope_N_per_m2;
-  s.loads.reynolds = r.reynolds;
+  RecordCombined(r, s);
   return true;
 }
 

@@ -172,8 +172,11 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
   // JFO in 1D: h_m with p–θ (ExtrapolateJfo) where the bordered iteration
   // applies (rigid ring, flooded inlet); otherwise h_m alone, the p–θ field
   // following it through the solver's uniform-shift predictor.
-  const bool extrapolate_film = jfo && !model.two_d();
-  StepHistory history(model.grid().nodes());
+  // In 2D (rigid ring, flooded: the bordered iteration of
+  // SolveFilmWithLoad2D) the whole (x, φ) field, as the 1D slice.
+  const bool extrapolate_film = jfo;
+  const bool two_d = model.two_d();
+  StepHistory history(two_d ? model.grid2d().size() : model.grid().nodes());
   double content_start = TotalOilContent_kg(model, prev.rho_h_kg_m2);  // before the current cycle
   double reported_start = 0.0;    // ... of the reported cycle
   // SPEC §8: with supply = "liner" a starved ring's supply is the film it
@@ -239,12 +242,14 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
         // with h_m, as the LCP pressures above; the separate iteration takes
         // h_m alone.
         const bool flooded = !(c.supply_film_m > 0.0) || std::abs(c.sliding_m_s) <= kDeadCentreSpeed_m_s;
-        const double h_x = flooded && ws.jfo.warm && !elastic
-                               ? history.ExtrapolateJfo(problem.reynolds.cavitation_pressure_Pa, ws.jfo.full,
-                                                        ws.reynolds.p_Pa, ws.jfo.theta)
-                               : 0.0;
+        const double p_cav = problem.reynolds.cavitation_pressure_Pa;
+        double h_x = 0.0;
+        if (flooded && !elastic && !two_d && ws.jfo.warm)
+          h_x = history.ExtrapolateJfo(p_cav, ws.jfo.full, ws.reynolds.p_Pa, ws.jfo.theta);
+        else if (flooded && !elastic && two_d && ws.jfo2d.warm && ws.reynolds2d.warm)
+          h_x = history.ExtrapolateJfo(p_cav, ws.jfo2d.full, ws.reynolds2d.p_Pa, ws.jfo2d.theta);
         if (h_x > 0.0) guess = ws.last_h_min_m = h_x;
-        else {
+        else if (!two_d) {  // 2D keeps the ln h_m extrapolation above
           const double h_f = history.ExtrapolateFilm();
           if (h_f > 0.0) guess = h_f;
         }
@@ -366,8 +371,11 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
 
       prev.h_before_m = prev.h_min_m;
       prev.h_min_m = bal.h_min_m;
-      if (extrapolate || extrapolate_film)
-        history.Push(bal.h_min_m, ws.reynolds.p_Pa, extrapolate_film ? ws.jfo.theta : std::vector<double>{});
+      if (extrapolate || extrapolate_film) {
+        static const std::vector<double> kNoTheta;
+        const std::vector<double>& theta = !extrapolate_film ? kNoTheta : two_d ? ws.jfo2d.theta : ws.jfo.theta;
+        history.Push(bal.h_min_m, two_d ? ws.reynolds2d.p_Pa : ws.reynolds.p_Pa, theta);
+      }
       // Squeeze history: the oil content ρh, or ρθh with the film fraction
       // transported by JFO (SPEC §5), which makes reformation mass-conserving.
       OilContentPerNode(model, ws, prev.rho_h_kg_m2);

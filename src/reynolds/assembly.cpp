@@ -29,13 +29,22 @@ void BeginProperties(const lubricant::Lubricant& oil, const lubricant::Isotherma
 void UpdateProperties(const lubricant::IsothermalOil& oil, Reynolds1DWorkspace& ws) {
   const int n = static_cast<int>(ws.p_Pa.size());
   const bool reuse = ws.properties_valid;
+  const bool constant = oil.PressureIndependent();
+  double mu1_const = 0.0, dlneta_const = 0.0, rho_const = 0.0, drho_const = 0.0;
+  if (constant) {
+    oil.Viscosity(0.0, &mu1_const, &dlneta_const);
+    oil.Density(0.0, &rho_const, &drho_const);
+  }
   for (int i = 0; i < n; ++i) {
     const double p = ws.p_Pa[i];
     if (reuse && p == ws.p_properties_Pa[i]) continue;  // exactly the same inputs
     ws.p_properties_Pa[i] = p;
-    double mu1, rho, drho;
-    oil.Viscosity(p, &mu1, &ws.dlneta_dp[i]);
-    oil.Density(p, &rho, &drho);
+    double mu1 = mu1_const, rho = rho_const, drho = drho_const;
+    ws.dlneta_dp[i] = dlneta_const;
+    if (!constant) {
+      oil.Viscosity(p, &mu1, &ws.dlneta_dp[i]);
+      oil.Density(p, &rho, &drho);
+    }
     const double eta = mu1 * ws.thinning[i];
     const double inv_eta = 1.0 / eta;
     ws.eta_Pa_s[i] = eta;

@@ -1,6 +1,7 @@
 #pragma once
 // Node properties and the finite-volume rows of the 1D Reynolds equation
 // (SPEC §5, docs/theory.md "Discretisation"); private to the reynolds module.
+#include <algorithm>
 #include <cmath>
 
 #include "ringsim/lubricant/lubricant.hpp"
@@ -16,15 +17,26 @@ inline constexpr double kDivergedPressure_Pa = 1e10;
 
 /// Largest |p| [Pa]; ∞ when a NaN is present (quiet comparisons: no FP
 /// trap); what the 2D solvers test against kDivergedPressure_Pa.
+/// Four running maxima (independent chains: the test runs every 2D
+/// iteration over every node) and a NaN flag (std::isnan: quiet, no FP trap).
 template <class V>
 double MaxAbsPressure(const V& p) {
-  double m = 0.0;
-  for (long i = 0; i < static_cast<long>(p.size()); ++i) {
+  double m[4] = {0.0, 0.0, 0.0, 0.0};
+  bool nan = false;
+  const long n = static_cast<long>(p.size());
+  long i = 0;
+  for (; i + 4 <= n; i += 4)
+    for (int k = 0; k < 4; ++k) {
+      const double a = std::abs(p[i + k]);
+      nan |= std::isnan(a);
+      m[k] = a > m[k] ? a : m[k];
+    }
+  for (; i < n; ++i) {
     const double a = std::abs(p[i]);
-    if (std::isnan(a)) return INFINITY;
-    if (std::isgreater(a, m)) m = a;
+    nan |= std::isnan(a);
+    m[0] = a > m[0] ? a : m[0];
   }
-  return m;
+  return nan ? INFINITY : std::max(std::max(m[0], m[1]), std::max(m[2], m[3]));
 }
 
 /// True when ρ or η depends on pressure (the Newton Jacobian differs from A).

@@ -26,7 +26,7 @@ void Prepare2D(const Grid2D& g, Reynolds2DWorkspace& ws) {
   ws.rho_kg_m3.assign(n, 0.0);
   ws.eta_Pa_s.assign(n, 0.0);
   ws.cavitated.assign(n, 0);
-  for (auto* v : {&s.thinning, &s.drho_dp, &s.m, &s.dm_dp, &s.h_y, &s.k_y}) v->assign(n, 0.0);
+  for (auto* v : {&s.thinning, &s.drho_dp, &s.m, &s.dm_dp, &s.h_y, &s.k_y, &s.p_properties}) v->assign(n, 0.0);
   for (auto* v : {&s.h_x, &s.k_x, &s.couette_x}) v->assign((nx - 1) * nphi, 0.0);
   s.unknown_of.assign(n, -1);
   for (int j = 0; j < nphi; ++j) {
@@ -34,6 +34,9 @@ void Prepare2D(const Grid2D& g, Reynolds2DWorkspace& ws) {
     for (int i = 1; i + 1 < nx; ++i) {
       s.unknown_of[g.Index(i, j)] = static_cast<int>(s.node_of.size());
       s.node_of.push_back(g.Index(i, j));
+      s.col_of.push_back(j);
+      s.node_s.push_back(g.Index(i, (j + nphi - 1) % nphi));
+      s.node_n.push_back(g.Index(i, (j + 1) % nphi));
     }
   }
   const int m = static_cast<int>(s.node_of.size());
@@ -82,11 +85,21 @@ void UpdateProperties2D(const lubricant::Lubricant& oil, const lubricant::Isothe
   const int n = static_cast<int>(ws.p_Pa.size());
   const bool thin = oil.spec().shear_thinning;
   const double rate = std::abs(in.sliding_m_s);
+  const bool constant = iso.PressureIndependent();
+  double mu1_const = 0.0, dlneta_const = 0.0, rho_const = 0.0, drho_const = 0.0;
+  if (constant) {
+    iso.Viscosity(0.0, &mu1_const, &dlneta_const);
+    iso.Density(0.0, &rho_const, &drho_const);
+  }
   for (int k = 0; k < n; ++k) {
     if (first) s.thinning[k] = thin ? oil.ShearThinned_Pa_s(1.0, rate / in.h_node_m[k]) : 1.0;
-    double mu1, dlneta, rho, drho;
-    iso.Viscosity(ws.p_Pa[k], &mu1, &dlneta);
-    iso.Density(ws.p_Pa[k], &rho, &drho);
+    else if (ws.p_Pa[k] == s.p_properties[k]) continue;  // the same inputs: the same values
+    s.p_properties[k] = ws.p_Pa[k];
+    double mu1 = mu1_const, dlneta = dlneta_const, rho = rho_const, drho = drho_const;
+    if (!constant) {
+      iso.Viscosity(ws.p_Pa[k], &mu1, &dlneta);
+      iso.Density(ws.p_Pa[k], &rho, &drho);
+    }
     const double eta = mu1 * s.thinning[k];
     ws.eta_Pa_s[k] = eta;
     ws.rho_kg_m3[k] = rho;
@@ -126,11 +139,9 @@ void Assemble2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspace&
   const bool squeeze = in.dt_s > 0.0;
   const double squeeze_factor = squeeze ? dx / in.dt_s : 0.0;
   for (int r = 0; r < nu; ++r) {
-    const int node = s.node_of[r];
-    const int i = node % nx, j = node / nx;
-    const int js = (j + nphi - 1) % nphi, jn = (j + 1) % nphi;
-    const int W = node - 1, E = node + 1, S = g.Index(i, js), N = g.Index(i, jn);
-    const int fw = j * (nx - 1) + i - 1, fe = fw + 1;  // x-faces i−½, i+½
+    const int node = s.node_of[r], j = s.col_of[r];
+    const int W = node - 1, E = node + 1, S = s.node_s[r], N = s.node_n[r];
+    const int fw = node - j - 1, fe = fw + 1;  // x-faces i−½, i+½
     const int fs = S, fn = node;                      // φ-faces j−½, j+½ (indexed by their lower node)
     const double kw = s.k_x[fw] * inv_dx, ke = s.k_x[fe] * inv_dx;
     const double ks = s.k_y[fs] * cy, kn = s.k_y[fn] * cy;

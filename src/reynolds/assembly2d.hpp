@@ -19,9 +19,18 @@ struct Reynolds2DWorkspace::Impl {
   std::vector<char> gap_column;
   // Unknowns: interior x-nodes of the columns outside the gap.
   std::vector<int> node_of;   ///< unknown → node
+  /// Per unknown: its column j and the nodes S (j − 1) and N (j + 1),
+  /// periodic in φ, so that the row loops need no integer division (four
+  /// per row otherwise, a large part of an assembly's cost). The x-faces
+  /// of the row are node − j − 1 (i − ½) and node − j (i + ½).
+  std::vector<int> col_of, node_s, node_n;
   std::vector<int> unknown_of;  ///< node → unknown, −1 for Dirichlet nodes
   // Node properties (SPEC §4, isothermal) and their pressure derivatives.
   std::vector<double> thinning, drho_dp, m, dm_dp;  ///< m = ρ/η
+  /// The pressure each node's properties were last evaluated at [Pa]: within
+  /// a solve (same oil, temperature and thinning) a node whose p has not
+  /// changed (cavitated, pinned, Dirichlet: half the nodes or more) keeps them.
+  std::vector<double> p_properties;
   // Face quantities: x-faces (i+½, j) at j·(nx−1)+i, φ-faces (i, j+½) at j·nx+i.
   std::vector<double> h_x, h_y, k_x, k_y, couette_x;
   // Per unknown: F(p) = A p − b, diag A_ii, and the Jacobian row values
@@ -63,7 +72,9 @@ void CheckInput2D(const Grid2D& g, const Reynolds2DOptions& opt, const Reynolds2
 void Prepare2D(const Grid2D& grid, Reynolds2DWorkspace& ws);
 
 /// ρ, η, ρ/η and pressure derivatives at every node (SPEC §4), shear
-/// thinning at the Couette rate |U|/h as the 1D solver.
+/// thinning at the Couette rate |U|/h as the 1D solver. `first`: the first
+/// call of a solve (new oil temperature or film: every node evaluated);
+/// later calls of the same solve evaluate only the nodes whose p changed.
 void UpdateProperties2D(const lubricant::Lubricant& oil, const lubricant::IsothermalOil& iso,
                         const Reynolds2DInput& in, bool first, Reynolds2DWorkspace& ws);
 

@@ -12,6 +12,7 @@
 #include "assembly2d.hpp"
 #include "jfo2d_system.hpp"
 #include "ringsim/common/input_error.hpp"
+#include "ringsim/reynolds/film_balance.hpp"
 
 namespace ringsim::reynolds {
 
@@ -245,6 +246,28 @@ double PressureScale(const Reynolds2DInput& in, const EdgePressures& e, double p
   return scale;
 }
 
+/// The natural residual of the last assembly (full rows relative to p's
+/// scale, cavitated rows in θ) and the primal–dual switching rule of
+/// jfo1d.cpp: a full node below its pinned pressure cavitates, an
+/// over-filled cavitated node (θ > 1) becomes full, all at once.
+void SwitchAndMeasure(const Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, double scale, double tol, double* r_max,
+                      int* switches, int* active) {
+  const Impl2D& s = *ws.impl;
+  const ImplJfo& J = *jws.impl;
+  const int nu = static_cast<int>(s.node_of.size());
+  for (int q = 0; q < nu; ++q) {
+    const int node = s.node_of[q];
+    if (jws.full[node]) {
+      *r_max = std::max(*r_max, std::abs(J.residual[q]) / (J.jp_c[q] * scale));
+      if (ws.p_Pa[node] - jws.p_pin[node] < -tol * scale) jws.full[node] = 0, ++*switches;
+    } else {
+      if (J.jt_c[q] > 0.0) *r_max = std::max(*r_max, std::abs(J.residual[q]) / J.jt_c[q]);
+      if (jws.theta[node] > 1.0 + tol) jws.full[node] = 1, ++*switches;
+    }
+    *active += jws.full[node] ? 0 : 1;
+  }
+}
+
 }  // namespace
 
 Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds2DOptions& opt,
@@ -314,22 +337,9 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
     detail::AssembleJfo2D(g, in, ws, jws);
     UpdatePinnedPressures(g, input, edges, p_cav, jws);
     const double scale = PressureScale(in, edges, p_cav, ws.p_Pa);
-    // Natural residuals and the primal–dual switching rule of jfo1d.cpp: a
-    // full node below its pinned pressure cavitates, an over-filled
-    // cavitated node (θ > 1) becomes full, all at once.
     double r_max = 0.0;
     int switches = 0, active = 0;
-    for (int q = 0; q < nu; ++q) {
-      const int node = s.node_of[q];
-      if (jws.full[node]) {
-        r_max = std::max(r_max, std::abs(J.residual[q]) / (J.jp_c[q] * scale));
-        if (ws.p_Pa[node] - jws.p_pin[node] < -tol * scale) jws.full[node] = 0, ++switches;
-      } else {
-        if (J.jt_c[q] > 0.0) r_max = std::max(r_max, std::abs(J.residual[q]) / J.jt_c[q]);
-        if (jws.theta[node] > 1.0 + tol) jws.full[node] = 1, ++switches;
-      }
-      active += jws.full[node] ? 0 : 1;
-    }
+    SwitchAndMeasure(ws, jws, scale, tol, &r_max, &switches, &active);
     r.iterations = it;
     r.active_nodes = active;
     r.residual = r_max;
@@ -365,28 +375,25 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
   return r;
 }
 
-double Jfo2DLoadSensitivity(const Grid2D& g, const Jfo2DInput& input, Reynolds2DWorkspace& ws,
-                            Jfo2DWorkspace& jws) {
-  if (!jws.warm || !ws.warm || !ws.impl || !jws.impl || jws.impl->built_for != ws.impl.get())
-    throw SolverError("Jfo2DLoadSensitivity: needs a converged SolveJfo2D in the workspaces");
-  // Differentiating R(p, θ, h) = 0 for a uniform shift of h on the converged
-  // set (jfo1d.cpp JfoLoadSensitivity): J dz/dh = −∂R/∂h with ∂k/∂h = 3k/h
-  // on every face, ∂(a θ)/∂h = u ρ_face θ_up and the squeeze (dx/Δt) ρ θ.
-  const Reynolds2DInput& in = input.film;
-  Impl2D& s = *ws.impl;
+namespace {
+
+/// −∂R/∂h_m per unknown into J.rhs for a uniform shift of h, ρ and η held
+/// (jfo1d.cpp FilmShiftDerivative): ∂k/∂h = 3k/h on every face, ∂(a θ)/∂h
+/// = u ρ_face θ_up and the squeeze (dx/Δt) ρ θ. Reads the faces of the last
+/// assembly.
+void FilmShiftColumn(const Grid2D& g, const Reynolds2DInput& in, const Reynolds2DWorkspace& ws,
+                     Jfo2DWorkspace& jws) {
+  const Impl2D& s = *ws.impl;
   ImplJfo& J = *jws.impl;
-  const int nu = static_cast<int>(s.node_of.size()), nx = g.nx(), nphi = g.nphi();
+  const int nu = static_cast<int>(s.node_of.size());
   const double dx = g.x.dx_m, inv_dx = 1.0 / dx, cy = dx / (g.dy_m * g.dy_m);
   const double u = in.entrainment_m_s, sq = in.dt_s > 0.0 ? dx / in.dt_s : 0.0;
   const double* p = ws.p_Pa.data();
   const double* th = jws.theta.data();
-  // The Jacobian rows of the last assembly, nothing pinned (the rows hold
-  // the converged state, so the right side of the step is replaced).
-  detail::LoadJfoStep(ws, jws, J.p_cav, /*load_rhs=*/false);
   for (int r = 0; r < nu; ++r) {
-    const int node = s.node_of[r], i = node % nx, j = node / nx;
-    const int S = ((j + nphi - 1) % nphi) * nx + i, N = ((j + 1) % nphi) * nx + i;
-    const int fw = j * (nx - 1) + i - 1, fe = fw + 1;
+    const int node = s.node_of[r];
+    const int S = s.node_s[r], N = s.node_n[r];
+    const int fw = node - s.col_of[r] - 1, fe = fw + 1;
     auto dk = [](double k, double h) { return 3.0 * k / h; };
     double d = dk(s.k_x[fw], s.h_x[fw]) * (p[node] - p[node - 1]) * inv_dx +
                dk(s.k_x[fe], s.h_x[fe]) * (p[node] - p[node + 1]) * inv_dx +
@@ -396,6 +403,24 @@ double Jfo2DLoadSensitivity(const Grid2D& g, const Jfo2DInput& input, Reynolds2D
     if (sq > 0.0) d += sq * ws.rho_kg_m3[node] * th[node];
     J.rhs[r] = -d;
   }
+}
+
+}  // namespace
+
+double Jfo2DLoadSensitivity(const Grid2D& g, const Jfo2DInput& input, Reynolds2DWorkspace& ws,
+                            Jfo2DWorkspace& jws) {
+  if (!jws.warm || !ws.warm || !ws.impl || !jws.impl || jws.impl->built_for != ws.impl.get())
+    throw SolverError("Jfo2DLoadSensitivity: needs a converged SolveJfo2D in the workspaces");
+  // Differentiating R(p, θ, h) = 0 for a uniform shift of h on the converged
+  // set (jfo1d.cpp JfoLoadSensitivity): J dz/dh = −∂R/∂h.
+  Impl2D& s = *ws.impl;
+  ImplJfo& J = *jws.impl;
+  const int nu = static_cast<int>(s.node_of.size());
+  const double dx = g.x.dx_m;
+  // The Jacobian rows of the last assembly, nothing pinned (the rows hold
+  // the converged state, so the right side of the step is replaced).
+  detail::LoadJfoStep(ws, jws, J.p_cav, /*load_rhs=*/false);
+  FilmShiftColumn(g, input.film, ws, jws);
   Reynolds2DOptions o;  // the step's solver: line BiCGSTAB, LU fallback
   o.linear_solver = LinearSolver2D::kLineBicgstab;
   o.krylov_tolerance = 1e-12;
@@ -472,6 +497,178 @@ Jfo2DMassBalance ComputeJfo2DMassBalance(const Grid2D& g, const Jfo2DInput& inpu
                                std::abs(b.accumulation_kg_s), 1e-300});
   b.relative_error = std::abs(b.inflow_kg_s - b.outflow_kg_s - b.gap_exchange_kg_s - b.accumulation_kg_s) / ref;
   return b;
+}
+
+namespace {
+
+/// Mean over the columns outside the gap of ∫ p dx (trapezoid) [N/m].
+double MeanColumnLoad(const Grid2D& g, const std::vector<double>& p) {
+  const int nx = g.nx();
+  double sum = 0.0;
+  int columns = 0;
+  for (int j = 0; j < g.nphi(); ++j) {
+    if (g.gap_column[j]) continue;
+    const double* c = p.data() + g.Index(0, j);
+    double w = 0.5 * (c[0] + c[nx - 1]);
+    for (int i = 1; i + 1 < nx; ++i) w += c[i];
+    sum += w;
+    ++columns;
+  }
+  return columns > 0 ? sum * g.x.dx_m / columns : 0.0;
+}
+
+/// The bordered step (film_balance.hpp): J δ0 = −R with the pinned
+/// variables moved to their bounds (LoadJfoStep) and J y = −∂R/∂h_m, both
+/// by SolveJfoStep on the same operator; δ0 → J.step0, y → J.dz_dh.
+/// *dW0, *dW_dh: the mean column load's change along δ0 and along y per
+/// unit δh [N/m, N/m per m]; cavitated nodes move to their pinned pressure.
+void BorderedStep2D(const Grid2D& g, const Reynolds2DInput& in, const Reynolds2DOptions& opt,
+                    Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, int* krylov, double* dW0, double* dW_dh) {
+  const Impl2D& s = *ws.impl;
+  ImplJfo& J = *jws.impl;
+  const int nu = static_cast<int>(s.node_of.size());
+  detail::LoadJfoStep(ws, jws, J.p_cav, /*load_rhs=*/true);
+  detail::SolveJfoStep(ws, jws, opt, krylov);
+  J.step0 = J.step;
+  FilmShiftColumn(g, in, ws, jws);
+  // y only steers h_m (its error enters δz times δh, which vanishes at
+  // the root): a looser stop saves a Krylov iteration of the three.
+  Reynolds2DOptions loose = opt;
+  loose.krylov_tolerance = std::max(opt.krylov_tolerance, 1e-6);
+  detail::SolveJfoStep(ws, jws, loose, krylov);
+  double w0 = 0.0, wh = 0.0;
+  for (int r = 0; r < nu; ++r) {
+    const int node = s.node_of[r];
+    J.dz_dh[r] = J.step[r];
+    if (jws.full[node]) {
+      w0 += J.step0[r];
+      wh += J.step[r];
+    } else {
+      w0 += jws.p_pin[node] - ws.p_Pa[node];
+    }
+  }
+  int columns = 0;
+  for (char c : g.gap_column) columns += c ? 0 : 1;
+  const double per_column = columns > 0 ? g.x.dx_m / columns : 0.0;  // interior nodes: trapezoid weight 1
+  *dW0 = w0 * per_column;
+  *dW_dh = wh * per_column;
+}
+
+}  // namespace
+
+FilmLoadResult SolveJfo2DWithLoad(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds2DOptions& opt,
+                                  const Reynolds2DInput& in, std::vector<double>& h_node,
+                                  std::vector<double>& h_face, double h_guess_m, const FilmLoadBalance& bal,
+                                  Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws) {
+  FilmLoadResult r;
+  const int n = g.size(), nf = (g.nx() - 1) * g.nphi();
+  const bool reversed = jws.impl && jws.impl->u_m_s * in.entrainment_m_s < 0.0;
+  if (opt.method != Method2D::kActiveSet || oil.spec().shear_thinning || bal.asperity == nullptr ||
+      !(bal.applied_N_per_m > 0.0) || !jws.warm || !ws.warm || reversed || !ws.impl || !jws.impl ||
+      jws.impl->built_for != ws.impl.get() || static_cast<int>(ws.p_Pa.size()) != n) {
+    r.applicable = false;
+    return r;
+  }
+  if (static_cast<int>(h_node.size()) != n || static_cast<int>(h_face.size()) != nf ||
+      static_cast<int>(bal.s_node_m.size()) != n || static_cast<int>(bal.s_face_m.size()) != nf ||
+      in.h_node_m.data() != h_node.data() || in.h_xface_m.data() != h_face.data())
+    throw SolverError("SolveJfo2DWithLoad: film arrays do not match the grid");
+  // The film must stay positive at every node: h_m above −min(base).
+  double lowest_base = INFINITY;
+  for (double b : bal.s_node_m) lowest_base = std::min(lowest_base, b);
+  for (double b : bal.s_face_m) lowest_base = std::min(lowest_base, b);
+  const double h_lo = std::max(bal.min_film_m, -lowest_base * (1.0 + 1e-9) + 1e-12);
+  if (!(h_lo < bal.max_film_m)) {
+    r.applicable = false;
+    return r;
+  }
+  double h = std::clamp(h_guess_m, h_lo, bal.max_film_m);
+  for (int k = 0; k < n; ++k) h_node[k] = h + bal.s_node_m[k];
+  for (int f = 0; f < nf; ++f) h_face[f] = h + bal.s_face_m[f];
+  CheckJfoInput(g, opt, Jfo2DInput{in, {}});
+  Impl2D& s = *ws.impl;
+  ImplJfo& J = *jws.impl;
+  const int nu = static_cast<int>(s.node_of.size());
+  J.entry_p = ws.p_Pa;
+  J.entry_theta = jws.theta;
+  J.entry_full = jws.full;
+  const double p_cav = opt.cavitation_pressure_Pa;
+  J.p_cav = p_cav;
+  if (in.entrainment_m_s != 0.0) J.u_m_s = in.entrainment_m_s;
+  const Jfo2DInput input{in, {}};
+  const EdgePressures edges = Edges(g, in, p_cav);
+  // Flooded (SolveJfo2D): every cavity at p_cav, no closed faces, no inlet gas.
+  jws.forget_inlet_gas = true;
+  J.blown_through = false;
+  SetBoundaries(g, edges, ws, jws);
+  SetEdgeFilmFractions(g, input, jws);
+  UpdatePinnedPressures(g, input, edges, p_cav, jws);
+  const bool nonlinear = detail::PressureDependent(oil);
+  const auto iso = oil.AtTemperature(in.temperature_K);
+  const double tol = std::max(opt.tolerance, 1e-11);
+  double slope = NAN;
+  int krylov = 0;
+  for (int it = 0; it < bal.max_iterations; ++it) {
+    if (it > 0) {
+      for (int k = 0; k < n; ++k) h_node[k] = h + bal.s_node_m[k];
+      for (int f = 0; f < nf; ++f) h_face[f] = h + bal.s_face_m[f];
+    }
+    if (it == 0 || nonlinear) detail::UpdateProperties2D(oil, iso, in, it == 0, ws);
+    detail::AssembleJfo2D(g, in, ws, jws);
+    ++r.evaluations;
+    // Natural residuals and the all-at-once switching rule of SolveJfo2D.
+    const double scale = PressureScale(in, edges, p_cav, ws.p_Pa);
+    double r_max = 0.0;
+    int switches = 0, active = 0;
+    SwitchAndMeasure(ws, jws, scale, tol, &r_max, &switches, &active);
+    double dw_a;
+    const double residual = RecordLoadBalance(bal, h, MeanColumnLoad(g, ws.p_Pa), r, &dw_a);
+    r.reynolds.iterations = it;
+    r.reynolds.active_nodes = active;
+    r.reynolds.change = r_max;
+    if (!std::isfinite(r_max) || !std::isfinite(residual) ||
+        detail::MaxAbsPressure(ws.p_Pa) > detail::kDivergedPressure_Pa)
+      break;  // diverged (issue 9): back to the separate iteration
+    if (it > 0 && switches == 0 && r_max <= tol && r.relative_residual <= bal.load_tolerance) {
+      std::fill(ws.cavitated.begin(), ws.cavitated.end(), 0);
+      for (int q = 0; q < nu; ++q) ws.cavitated[s.node_of[q]] = jws.full[s.node_of[q]] ? 0 : 1;
+      r.film_gauge_N_per_m = r.film_N_per_m - p_cav * g.x.dx_m * (g.nx() - 1);
+      r.slope_N_per_m2 = slope;
+      r.reynolds.converged = true;
+      r.converged = true;
+      jws.warm = ws.warm = true;
+      J.dz_dh_valid = true;  // y of the last step, on the converged set
+      return r;
+    }
+    // δz = δ0 + y δh; the load row W + δW0 + (dW/dh) δh + W_a + W_a' δh = applied gives δh.
+    double dW0, dW_dh;
+    BorderedStep2D(g, in, opt, ws, jws, &krylov, &dW0, &dW_dh);
+    slope = dW_dh + dw_a;
+    if (!std::isfinite(slope) || !(slope < 0.0)) break;  // not a decreasing load: fall back
+    double h_next = std::clamp(h - (residual + dW0) / slope, 0.25 * h, 4.0 * h);
+    h_next = std::clamp(h_next, h_lo, bal.max_film_m);
+    const double dh = h_next - h;
+    for (int q = 0; q < nu; ++q) {
+      const int node = s.node_of[q];
+      const double dz = J.step0[q] + J.dz_dh[q] * dh;
+      if (jws.full[node]) {
+        ws.p_Pa[node] += dz;
+        jws.theta[node] = 1.0;
+      } else {
+        ws.p_Pa[node] = jws.p_pin[node];
+        jws.theta[node] += dz;
+      }
+    }
+    SetEdgeFilmFractions(g, input, jws);
+    if (h_next == h && (h == h_lo || h == bal.max_film_m) && it > 0) break;  // on a bound
+    h = h_next;
+  }
+  // Given up: back to the entry state for the separate iteration.
+  ws.p_Pa = J.entry_p;
+  jws.theta = J.entry_theta;
+  jws.full = J.entry_full;
+  J.dz_dh_valid = false;
+  return r;
 }
 
 }  // namespace ringsim::reynolds

@@ -80,10 +80,9 @@ void AssembleJfo2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspa
   const bool forward = u >= 0.0;
   auto half_h3 = [](double hf) { return hf * hf * hf / 24.0; };
   for (int r = 0; r < nu; ++r) {
-    const int node = s.node_of[r];
-    const int i = node % nx, j = node / nx;
-    const int W = node - 1, E = node + 1, S = g.Index(i, (j + nphi - 1) % nphi), N = g.Index(i, (j + 1) % nphi);
-    const int fw = j * (nx - 1) + i - 1, fe = fw + 1;
+    const int node = s.node_of[r], j = s.col_of[r];
+    const int W = node - 1, E = node + 1, S = s.node_s[r], N = s.node_n[r];
+    const int fw = node - j - 1, fe = fw + 1;
     const double kw = s.k_x[fw] * inv_dx, ke = s.k_x[fe] * inv_dx;
     const double ks = s.k_y[S] * cy, kn = s.k_y[node] * cy;
     const double diag = kw + ke + ks + kn;

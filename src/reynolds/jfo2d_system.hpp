@@ -43,6 +43,11 @@ struct Jfo2DWorkspace::Impl {
   /// d(p or θ)/dh_m per unknown of the last Jfo2DLoadSensitivity.
   std::vector<double> dz_dh;
   bool dz_dh_valid = false;
+  /// SolveJfo2DWithLoad: the step at fixed h_m, and the state on entry
+  /// (restored when the bordered iteration gives up).
+  Eigen::VectorXd step0;
+  std::vector<double> entry_p, entry_theta;
+  std::vector<char> entry_full;
   // Cold start: the 1D JFO solution of each column.
   Reynolds1DWorkspace slice;
   Jfo1DWorkspace slice_jfo;

@@ -11,43 +11,118 @@ namespace {
 
 using Eigen::VectorXd;
 
-/// y = op x.
-void Apply(const LineOperator2D& op, const VectorXd& x, VectorXd& y) {
-  for (int r = 0; r < op.size; ++r) {
-    double v = op.c[r] * x[r];
-    const int nb[4] = {op.nb_w[r], op.nb_e[r], op.nb_s[r], op.nb_n[r]};
-    const double cv[4] = {op.w[r], op.e[r], op.s[r], op.n[r]};
-    for (int k = 0; k < 4; ++k)
-      if (nb[k] >= 0 && cv[k] != 0.0) v += cv[k] * x[nb[k]];
-    y[r] = v;
+/// The x-lines of op (rows [line_begin[l], line_begin[l + 1])) and its
+/// coefficients with absent neighbours as 0 on a valid index. False when
+/// the rows are not the documented layout (x-lines contiguous in r), left
+/// to the direct solve.
+bool BuildLines(const LineOperator2D& op, LineKrylovScratch& k) {
+  const int nu = op.size;
+  for (auto* v : {&k.w, &k.e, &k.s, &k.n}) v->resize(nu);
+  k.nb_s.resize(nu);
+  k.nb_n.resize(nu);
+  k.line_begin.clear();
+  for (int r = 0; r < nu; ++r) {
+    const bool first = op.nb_w[r] < 0, last = op.nb_e[r] < 0;
+    if (!first && op.nb_w[r] != r - 1) return false;
+    if (!last && (op.nb_e[r] != r + 1 || r + 1 >= nu || op.nb_w[r + 1] != r)) return false;
+    if (first) k.line_begin.push_back(r);
+    k.w[r] = first ? 0.0 : op.w[r];
+    k.e[r] = last ? 0.0 : op.e[r];
+    k.s[r] = op.nb_s[r] >= 0 ? op.s[r] : 0.0;
+    k.n[r] = op.nb_n[r] >= 0 ? op.n[r] : 0.0;
+    k.nb_s[r] = op.nb_s[r] >= 0 ? op.nb_s[r] : r;
+    k.nb_n[r] = op.nb_n[r] >= 0 ? op.nb_n[r] : r;
   }
+  k.line_begin.push_back(nu);
+  return true;
+}
+
+/// Calls f(b0, L, K) for groups of K ≤ 4 consecutive x-lines of the same
+/// length L starting at row b0 (rows b0 + q L + i, q < K, i < L). The
+/// Thomas recurrences of one line are a chain of dependent operations;
+/// interleaving the independent lines of a group lets the processor overlap
+/// them (about 3× faster than line after line on this machine).
+template <class F>
+void ForLineGroups(const LineKrylovScratch& k, F&& f) {
+  const int lines = static_cast<int>(k.line_begin.size()) - 1;
+  for (int l = 0; l < lines;) {
+    const int b0 = k.line_begin[l], L = k.line_begin[l + 1] - b0;
+    int K = 1;
+    while (K < 4 && l + K < lines && k.line_begin[l + K + 1] - k.line_begin[l + K] == L) ++K;
+    f(b0, L, K);
+    l += K;
+  }
+}
+
+/// y = op x. Absent neighbours have coefficient 0 (BuildLines), so the
+/// interior rows need no branches; x[r ∓ 1] across a line end is weighted 0.
+void Apply(const LineOperator2D& op, const LineKrylovScratch& k, const VectorXd& x, VectorXd& y) {
+  const int nu = op.size;
+  const double* c = op.c;
+  const double *w = k.w.data(), *e = k.e.data(), *s = k.s.data(), *n = k.n.data();
+  const int *S = k.nb_s.data(), *N = k.nb_n.data();
+  const double* xv = x.data();
+  double* yv = y.data();
+  auto row = [&](int r) {
+    double v = c[r] * xv[r] + s[r] * xv[S[r]] + n[r] * xv[N[r]];
+    if (r > 0) v += w[r] * xv[r - 1];
+    if (r + 1 < nu) v += e[r] * xv[r + 1];
+    return v;
+  };
+  if (nu == 0) return;
+  yv[0] = row(0);
+  for (int r = 1; r + 1 < nu; ++r)
+    yv[r] = c[r] * xv[r] + w[r] * xv[r - 1] + e[r] * xv[r + 1] + s[r] * xv[S[r]] + n[r] * xv[N[r]];
+  if (nu > 1) yv[nu - 1] = row(nu - 1);
 }
 
 /// Thomas factors of the x-line blocks; false on a zero pivot (a singular
 /// line, e.g. a θ unknown without coefficients), left to the direct solve
 /// rather than divided by (issue 9: no 1/0 under the debug build's traps).
 bool FactorLines(const LineOperator2D& op, LineKrylovScratch& k) {
+  if (!BuildLines(op, k)) return false;
   const int nu = op.size;
   k.lower.resize(nu);
   k.inv.resize(nu);
   k.cp.resize(nu);
-  for (int r = 0; r < nu; ++r) {
-    const double lo = op.nb_w[r] >= 0 ? op.w[r] : 0.0, up = op.nb_e[r] >= 0 ? op.e[r] : 0.0;
-    const double den = op.nb_w[r] >= 0 ? op.c[r] - lo * k.cp[r - 1] : op.c[r];  // x-lines are contiguous in r
-    if (den == 0.0 || !std::isfinite(den)) return false;
-    k.lower[r] = lo;
-    k.inv[r] = 1.0 / den;
-    k.cp[r] = up * k.inv[r];
-  }
-  return true;
+  bool ok = true;
+  ForLineGroups(k, [&](int b0, int L, int K) {
+    for (int i = 0; i < L; ++i)
+      for (int q = 0; q < K; ++q) {
+        const int r = b0 + q * L + i;
+        const double lo = i > 0 ? k.w[r] : 0.0;
+        const double den = i > 0 ? op.c[r] - lo * k.cp[r - 1] : op.c[r];
+        if (den == 0.0 || !std::isfinite(den)) {
+          ok = false;
+          k.inv[r] = 0.0;  // keeps the recurrence finite; the solve is abandoned
+        } else {
+          k.inv[r] = 1.0 / den;
+        }
+        k.lower[r] = lo;
+        k.cp[r] = k.e[r] * k.inv[r];
+      }
+  });
+  return ok;
 }
 
-/// z = P⁻¹ b, P the x-line block-diagonal part.
-void Precondition(const LineOperator2D& op, const LineKrylovScratch& k, const VectorXd& b, VectorXd& z) {
-  const int nu = op.size;
-  for (int r = 0; r < nu; ++r) z[r] = (b[r] - (op.nb_w[r] >= 0 ? k.lower[r] * z[r - 1] : 0.0)) * k.inv[r];
-  for (int r = nu - 2; r >= 0; --r)
-    if (op.nb_e[r] >= 0) z[r] -= k.cp[r] * z[r + 1];
+/// z = P⁻¹ b, P the x-line block-diagonal part (forward elimination, then
+/// back substitution, each interleaved over the lines of a group).
+void Precondition(const LineKrylovScratch& k, const VectorXd& b, VectorXd& z) {
+  const double *lower = k.lower.data(), *inv = k.inv.data(), *cp = k.cp.data(), *bv = b.data();
+  double* zv = z.data();
+  ForLineGroups(k, [&](int b0, int L, int K) {
+    for (int q = 0; q < K; ++q) zv[b0 + q * L] = bv[b0 + q * L] * inv[b0 + q * L];
+    for (int i = 1; i < L; ++i)
+      for (int q = 0; q < K; ++q) {
+        const int r = b0 + q * L + i;
+        zv[r] = (bv[r] - lower[r] * zv[r - 1]) * inv[r];
+      }
+    for (int i = L - 2; i >= 0; --i)
+      for (int q = 0; q < K; ++q) {
+        const int r = b0 + q * L + i;
+        zv[r] -= cp[r] * zv[r + 1];
+      }
+  });
 }
 
 }  // namespace
@@ -78,16 +153,16 @@ bool SolveLineBicgstab(const LineOperator2D& op, const VectorXd& rhs, VectorXd& 
     if (rho_new == 0.0 || !std::isfinite(rho_new)) return false;  // breakdown
     const double beta = (rho_new / rho) * (alpha / omega);
     k.p = k.r + beta * (k.p - omega * k.v);
-    Precondition(op, k, k.p, k.y);
-    Apply(op, k.y, k.v);
+    Precondition(k, k.p, k.y);
+    Apply(op, k, k.y, k.v);
     alpha = rho_new / k.rhat.dot(k.v);
     k.sv = k.r - alpha * k.v;
     if (k.sv.norm() <= rel_tol * bnorm) {
       x += alpha * k.y;
       return true;
     }
-    Precondition(op, k, k.sv, k.z);
-    Apply(op, k.z, k.t);
+    Precondition(k, k.sv, k.z);
+    Apply(op, k, k.z, k.t);
     const double tt = k.t.squaredNorm();
     if (tt == 0.0) return false;
     omega = k.t.dot(k.sv) / tt;

@@ -21,6 +21,11 @@ struct LineOperator2D {
 /// that repeated steps do not allocate).
 struct LineKrylovScratch {
   std::vector<double> lower, inv, cp;
+  /// The operator with absent neighbours as 0 coefficients on a valid index
+  /// (the row itself), so that the product has no branches; and the x-lines
+  /// as [line_begin[l], line_begin[l + 1]).
+  std::vector<double> w, e, s, n;
+  std::vector<int> nb_s, nb_n, line_begin;
   Eigen::VectorXd r, rhat, p, v, y, z, t, sv;
 };
 

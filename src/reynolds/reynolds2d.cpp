@@ -178,9 +178,7 @@ void FillStep(const Reynolds2DWorkspace& ws, double p_cav, Impl& s) {
     }
     v[s.pos_c[r]] = s.j_c[r];
     double b = -s.residual[r];
-    const int nx = s.nx, nphi = s.nphi;
-    const int i = node % nx, j = node / nx;
-    const int nb[4] = {node - 1, node + 1, ((j + nphi - 1) % nphi) * nx + i, ((j + 1) % nphi) * nx + i};
+    const int nb[4] = {node - 1, node + 1, s.node_s[r], s.node_n[r]};
     const int pos[4] = {s.pos_w[r], s.pos_e[r], s.pos_s[r], s.pos_n[r]};
     const double jv[4] = {s.j_w[r], s.j_e[r], s.j_s[r], s.j_n[r]};
     for (int k = 0; k < 4; ++k) {
@@ -234,13 +232,11 @@ Reynolds2DSummary SolveActiveSet(const Grid2D& g, const lubricant::Lubricant& oi
       detail::Assemble2D(g, in, ws, nonlinear);
     } else {
       // Constant A: F = A p − b updated from the row values.
-      const int nx = s.nx, nphi = s.nphi;
+      const double* p = ws.p_Pa.data();
       for (int q = 0; q < nu; ++q) {
-        const int node = s.node_of[q], i = node % nx, j = node / nx;
-        const double* p = ws.p_Pa.data();
+        const int node = s.node_of[q];
         s.residual[q] = s.j_c[q] * p[node] + s.j_w[q] * p[node - 1] + s.j_e[q] * p[node + 1] +
-                        s.j_s[q] * p[((j + nphi - 1) % nphi) * nx + i] +
-                        s.j_n[q] * p[((j + 1) % nphi) * nx + i] + s.source[q];
+                        s.j_s[q] * p[s.node_s[q]] + s.j_n[q] * p[s.node_n[q]] + s.source[q];
       }
     }
     double r_max = 0.0, scale = scale0;
@@ -307,7 +303,7 @@ Reynolds2DSummary SolveSor(const Grid2D& g, const lubricant::Lubricant& oil,
   const double p_cav = opt.cavitation_pressure_Pa, w = opt.sor_relaxation;
   const bool nonlinear = PressureDependent(oil);
   const auto iso = oil.AtTemperature(in.temperature_K);
-  const int nu = static_cast<int>(s.node_of.size()), nx = s.nx, nphi = s.nphi;
+  const int nu = static_cast<int>(s.node_of.size());
   Reynolds2DSummary r;
   r.unknowns = nu;
   double* p = ws.p_Pa.data();
@@ -318,10 +314,9 @@ Reynolds2DSummary SolveSor(const Grid2D& g, const lubricant::Lubricant& oil,
     }
     for (int q = 0; q < nu; ++q) s.p_prev[q] = p[s.node_of[q]];
     for (int q = 0; q < nu; ++q) {
-      const int node = s.node_of[q], i = node % nx, j = node / nx;
-      const double off = s.j_w[q] * p[node - 1] + s.j_e[q] * p[node + 1] +
-                         s.j_s[q] * p[((j + nphi - 1) % nphi) * nx + i] +
-                         s.j_n[q] * p[((j + 1) % nphi) * nx + i];
+      const int node = s.node_of[q];
+      const double off = s.j_w[q] * p[node - 1] + s.j_e[q] * p[node + 1] + s.j_s[q] * p[s.node_s[q]] +
+                         s.j_n[q] * p[s.node_n[q]];
       const double gs = (-s.source[q] - off) / s.j_c[q];
       p[node] = std::max(p_cav, (1.0 - w) * p[node] + w * gs);
     }
@@ -380,7 +375,7 @@ double LoadSensitivity2D(const Grid2D& g, const Reynolds2DOptions& opt, const Re
   // Differentiating F(p, h) = 0 for a uniform shift of h on the converged
   // active set (cavitated nodes stay at p_cav): J dp/dh = −∂F/∂h with
   // ∂k/∂h = 3k/h on every face, ∂C/∂h = C/h and the squeeze (dx/Δt) ρ.
-  const int nu = static_cast<int>(s.node_of.size()), nx = s.nx, nphi = s.nphi;
+  const int nu = static_cast<int>(s.node_of.size());
   const double inv_dx = 1.0 / g.x.dx_m, cy = g.x.dx_m / (g.dy_m * g.dy_m);
   const double sq = in.dt_s > 0.0 ? g.x.dx_m / in.dt_s : 0.0;
   const double* p = ws.p_Pa.data();
@@ -391,9 +386,8 @@ double LoadSensitivity2D(const Grid2D& g, const Reynolds2DOptions& opt, const Re
       s.rhs[r] = 0.0;
       continue;
     }
-    const int i = node % nx, j = node / nx;
-    const int S = ((j + nphi - 1) % nphi) * nx + i, N = ((j + 1) % nphi) * nx + i;
-    const int fw = j * (nx - 1) + i - 1, fe = fw + 1;
+    const int S = s.node_s[r], N = s.node_n[r];
+    const int fw = node - s.col_of[r] - 1, fe = fw + 1;
     auto dk = [](double k, double h) { return 3.0 * k / h; };
     double d = dk(s.k_x[fw], s.h_x[fw]) * (p[node] - p[node - 1]) * inv_dx +
                dk(s.k_x[fe], s.h_x[fe]) * (p[node] - p[node + 1]) * inv_dx +

@@ -148,6 +148,8 @@ struct ConjunctionWorkspace {
   std::vector<double> column_load_N_per_m;  ///< 2D: ∫ p dx per column, absolute [N/m]
   std::vector<double> column_asperity_N_per_m;  ///< 2D: asperity load per column [N/m]
   std::vector<double> column_min_film_m;    ///< 2D: minimum film of each column [m]
+  /// 2D bordered iteration (radial_balance.cpp): the film above h_m, Δ_j + s(x; β_j) [m].
+  std::vector<double> base_node_m, base_face_m;
   /// 2D with twist: the film of this slice is not h_m + s(x) (a tilted
   /// column), so its asperity load is summed node by node instead of read
   /// from the face's table (EvaluateSliceOutputs).

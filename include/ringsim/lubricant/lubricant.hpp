@@ -78,6 +78,9 @@ struct IsothermalOil {
   void Viscosity(double p_Pa, double* eta_Pa_s, double* dlneta_dp) const;
   /// ρ(p) [kg/m³] and dρ/dp [kg/(m³·Pa)].
   void Density(double p_Pa, double* rho_kg_m3, double* drho_dp) const;
+  /// η and ρ do not depend on pressure (isoviscous, constant density): the
+  /// film solvers then evaluate them once instead of at every node.
+  bool PressureIndependent() const { return model == ViscosityModel::kIsoviscous && !dowson_higginson; }
   /// Same constants, same results (lets the film solver keep evaluations).
   bool operator==(const IsothermalOil&) const = default;
 };

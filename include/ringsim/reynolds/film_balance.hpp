@@ -16,6 +16,7 @@
 #include "ringsim/lubricant/lubricant.hpp"
 #include "ringsim/reynolds/grid.hpp"
 #include "ringsim/reynolds/jfo1d.hpp"
+#include "ringsim/reynolds/jfo2d.hpp"
 #include "ringsim/reynolds/options.hpp"
 #include "ringsim/reynolds/reynolds1d.hpp"
 
@@ -89,5 +90,25 @@ FilmLoadResult SolveJfo1DWithLoad(const Grid1D& grid, const lubricant::Lubricant
                                   std::vector<double>& h_node, std::vector<double>& h_face,
                                   double h_guess_m, const FilmLoadBalance& balance,
                                   Reynolds1DWorkspace& ws, Jfo1DWorkspace& jws);
+
+/// The same bordered Newton iteration for the 2D JFO film (jfo2d.hpp) over
+/// (x, φ): h = h_m + base, the base film above h_m in balance.s_node_m
+/// (nx·n_phi nodes, Grid2D::Index) and balance.s_face_m ((nx−1)·n_phi
+/// x-faces, j·(nx−1)+i); the film load is the mean over the columns
+/// outside the ring gap of ∫ p dx (trapezoid) [N/m], as the cycle's 2D
+/// conjunction reports it. `input`'s h_node_m and h_xface_m must view
+/// h_node and h_face. Each iteration is one assembly and two x-line
+/// BiCGSTAB solves with the same operator (∂R/∂z bordered by ∂R/∂h_m);
+/// the separate iteration costs two to three assemblies per film solve and
+/// two to three solves per h_m. Flooded inlet, no shear thinning, warm
+/// (jws and ws from an earlier solve on this grid, same direction of u),
+/// active-set method: otherwise applicable = false. Not converged: ws and
+/// jws restored to their state on entry, as SolveJfo1DWithLoad. Converged:
+/// jws holds d(p, θ)/dh_m of the last step for Jfo2DPredictUniformShift.
+FilmLoadResult SolveJfo2DWithLoad(const Grid2D& grid, const lubricant::Lubricant& oil,
+                                  const Reynolds2DOptions& options, const Reynolds2DInput& input,
+                                  std::vector<double>& h_node, std::vector<double>& h_face,
+                                  double h_guess_m, const FilmLoadBalance& balance,
+                                  Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws);
 
 }  // namespace ringsim::reynolds
