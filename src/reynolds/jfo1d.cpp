@@ -257,6 +257,16 @@ void UpdatePinnedPressures(int n, double u, bool starved, double p_in, double p_
 
 /// Cold start: the Swift–Stieber solution fixes p and the cavitated set;
 /// θ = 1 everywhere, so the first Newton step transports θ through it.
+///
+/// The Swift–Stieber solve can diverge where the JFO problem has a finite
+/// solution (its squeeze term reads the JFO content ρθh^old as an old full
+/// film): in the robustness sweep (seed 2, problem 133, 405°) it overflowed
+/// to 1.5–4.5e10 Pa at h_m = 1.0–1.32 µm, where the JFO film carries about
+/// 15 MPa. Taken as the start, such pressures failed the divergence test
+/// at the first JFO iteration, and the radial balance read "film too thin"
+/// at every h_m below the root, so it found none. A guess beyond the
+/// divergence bound is therefore replaced by a full film at the highest
+/// edge pressure; the first JFO step places the cavities from there.
 void ColdStart(const Grid1D& g, const lubricant::Lubricant& oil, const ReynoldsOptions& opt,
                const Jfo1DInput& in, Reynolds1DWorkspace& ws, Jfo1DWorkspace& jws) {
   ReynoldsOptions ss = opt;
@@ -268,6 +278,14 @@ void ColdStart(const Grid1D& g, const lubricant::Lubricant& oil, const ReynoldsO
   for (int i = 0; i < n; ++i) jws.full[i] = ws.cavitated[i] ? 0 : 1;
   jws.full[0] = jws.full[n - 1] = 1;
   ws.properties_valid = false;
+  const bool diverged = std::any_of(ws.p_Pa.begin() + 1, ws.p_Pa.end() - 1,
+                                    [](double v) { return !(std::abs(v) <= detail::kDivergedPressure_Pa); });
+  if (!diverged) return;
+  const double p_edge = std::max({opt.cavitation_pressure_Pa, in.film.p_combustion_Pa, in.film.p_crankcase_Pa});
+  for (int i = 1; i + 1 < n; ++i) {
+    ws.p_Pa[i] = p_edge;
+    jws.full[i] = 1;
+  }
 }
 
 }  // namespace

@@ -163,6 +163,16 @@ TEST(RobustnessFindings, StarvedFilmBlownThroughIn2D) {
   ExpectJfoCycleSettles(p, SimulateCycle(p));
 }
 
+// A cold start's Swift–Stieber guess that overflows (seed 2, problem 133,
+// 405°): JFO took it for a diverged solve at its first iteration, the radial
+// balance read "film too thin" at every h_m below the root and found none.
+// The guess is now replaced by a full film at the edge pressure.
+TEST(RobustnessFindings, StarvedJfoStartsOverAnOverflowingSwiftStieberGuess) {
+  const Problem p = io::LoadProblem(kData + "starved_swift_stieber_guess_diverged.toml");
+  ASSERT_EQ(p.film.dimension, FilmDimension::k1D);
+  ExpectJfoCycleSettles(p, SimulateCycle(p));
+}
+
 // Quasi-static JFO at exactly 180°: U ~ 1e-15 m/s of roundoff was the only θ
 // transport (the set never settled); at 585° the balance's Newton bounced
 // between the ends of a bracket holding a kink of the load (problem 212).
