@@ -102,6 +102,7 @@ reynolds::Reynolds1DSummary Solve(const ConjunctionModel& model, const Conjuncti
   r.iterations = s.iterations;
   r.change = model.reynolds2d_options().method == reynolds::Method2D::kSor ? s.change : s.residual;
   r.active_nodes = s.active_nodes;
+  if (Jfo(model)) r.complementarity_violation = ws.jfo2d.complementarity_violation;  // a stalled meniscus
   return r;
 }
 

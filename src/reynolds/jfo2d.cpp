@@ -90,6 +90,83 @@ void SetEdgeFilmFractions(const Grid2D& g, const Jfo2DInput& in, Jfo2DWorkspace&
   }
 }
 
+/// Gas pressure of each gas node (jws.inlet_gas), by connected region (x and
+/// φ faces). A region that holds a starved column's first node is the edge
+/// gas, at p_in. A pocket cut off from it keeps p_in (UpdatePinnedPressures):
+/// just trapped, its gas has the edge pressure. Its gas mass is not carried
+/// (the flags live for one crank step), so every pressure in [p_cav, p_in]
+/// is that of some trapped mass; where the liquid around the pocket cannot
+/// hold p_in, the gas expands and its pressure falls to that liquid's. That
+/// is the fallback once the set has not settled (J.expand_pockets, after
+/// kSingleSwitchAfter iterations): a pocket then takes the lowest pressure
+/// of the full nodes it touches, clamped to [p_cav, p_in], unless it lies
+/// behind a one-node bridge (a full node that touches it and the edge gas:
+/// the bridge of the 1D rule, consistent at p_in) or the film is blown
+/// through (its channel keeps p_in). Pinned at p_in, a pocket in liquid below
+/// that pressure walked downstream one node per iteration (the liquid beside
+/// it drained and joined it, the node upstream of it filled) into the
+/// diverging cavity (robustness sweep, seed 1, problem 25).
+const std::vector<double>& GasPressures(const Grid2D& g, const Jfo2DInput& in, double p_in, double p_cav, int first,
+                                        const std::vector<double>& p, Jfo2DWorkspace& jws) {
+  ImplJfo& J = *jws.impl;
+  J.gas_p.assign(g.size(), p_in);
+  if (!J.expand_pockets || J.blown_through) return J.gas_p;
+  const int nx = g.nx(), nphi = g.nphi();
+  const auto& gas = jws.inlet_gas;
+  J.gas_region.assign(g.size(), -1);
+  auto interior = [&](int i, int j) { return i >= 1 && i + 1 < nx && !g.gap_column[j]; };
+  auto neighbours = [&](int k, int out[4]) {
+    const int i = k % nx, j = k / nx;
+    const int nb[4][2] = {{i - 1, j}, {i + 1, j}, {i, (j + nphi - 1) % nphi}, {i, (j + 1) % nphi}};
+    for (int q = 0; q < 4; ++q) out[q] = interior(nb[q][0], nb[q][1]) ? g.Index(nb[q][0], nb[q][1]) : -1;
+  };
+  // Connected regions of gas, and which of them hold a starved column's first node.
+  std::vector<int>& stack = J.region_stack;
+  std::vector<char>& edge = J.region_edge;
+  edge.clear();
+  for (int start = 0; start < g.size(); ++start) {
+    if (!gas[start] || J.gas_region[start] >= 0) continue;
+    const int id = static_cast<int>(edge.size());
+    edge.push_back(0);
+    stack.assign(1, start);
+    J.gas_region[start] = id;
+    while (!stack.empty()) {
+      const int k = stack.back();
+      stack.pop_back();
+      if (k % nx == first && in.inlet_film_fraction[k / nx] < 1.0) edge[id] = 1;
+      int nb[4];
+      neighbours(k, nb);
+      for (int m : nb)
+        if (m >= 0 && gas[m] && J.gas_region[m] < 0) J.gas_region[m] = id, stack.push_back(m);
+    }
+  }
+  // A pocket's pressure: p_in behind a bridge (a full node it touches that
+  // touches the edge gas too), else the lowest pressure of the liquid around it.
+  std::vector<double>& p_low = J.region_p;
+  std::vector<char>& bridged = J.region_bridged;
+  p_low.assign(edge.size(), INFINITY);
+  bridged.assign(edge.size(), 0);
+  for (int k = 0; k < g.size(); ++k) {
+    if (!interior(k % nx, k / nx) || !jws.full[k]) continue;
+    int nb[4];
+    neighbours(k, nb);
+    bool touches_edge_gas = false;
+    for (int m : nb) touches_edge_gas |= m >= 0 && gas[m] && edge[J.gas_region[m]];
+    for (int m : nb) {
+      if (m < 0 || !gas[m] || edge[J.gas_region[m]]) continue;
+      const int id = J.gas_region[m];
+      p_low[id] = std::min(p_low[id], p[k]);
+      bridged[id] |= touches_edge_gas;
+    }
+  }
+  for (int k = 0; k < g.size(); ++k) {
+    if (!gas[k]) continue;
+    const int id = J.gas_region[k];
+    if (!edge[id] && !bridged[id]) J.gas_p[k] = std::clamp(p_low[id], p_cav, p_in);
+  }
+  return J.gas_p;
+}
+
 /// Pinned pressures (jfo1d.cpp UpdatePinnedPressures): p_cav, except for
 /// the starved inlet's edge gas, which sits at that edge's pressure p_in
 /// (the gas pushes no oil in; only the supply film enters), and for the
@@ -100,8 +177,10 @@ void SetEdgeFilmFractions(const Grid2D& g, const Jfo2DInput& in, Jfo2DWorkspace&
 /// (one gas region: a face between gas at p_in and a cavity at p_cav would
 /// carry a pressure-driven flux of liquid between two gas-filled cells).
 /// jws.inlet_gas carries the flags through the iterations and warm starts.
+/// Gas nodes sit at their region's pressure (GasPressures), a full node that
+/// touches gas at the highest pressure of the gas it touches.
 void UpdatePinnedPressures(const Grid2D& g, const Jfo2DInput& in, const EdgePressures& e, double p_cav,
-                           Jfo2DWorkspace& jws) {
+                           const std::vector<double>& p, Jfo2DWorkspace& jws) {
   std::fill(jws.p_pin.begin(), jws.p_pin.end(), p_cav);
   ImplJfo& J = *jws.impl;
   std::fill(J.closed_x.begin(), J.closed_x.end(), 0);
@@ -170,15 +249,25 @@ void UpdatePinnedPressures(const Grid2D& g, const Jfo2DInput& in, const EdgePres
   if (J.blown_through)
     for (int j = 0; j < nphi; ++j)
       if (!g.gap_column[j] && gas[g.Index(last, j)]) J.closed_x[j * (nx - 1) + (forward ? nx - 2 : 0)] = 1;
+  const std::vector<double>& gp = GasPressures(g, in, p_in, p_cav, first, p, jws);
   for (int j = 0; j < nphi; ++j) {
     if (g.gap_column[j]) continue;
     const int js = (j + nphi - 1) % nphi, jn = (j + 1) % nphi;
     const bool starved = in.inlet_film_fraction[j] < 1.0;
     for (int i = 1; i + 1 < nx; ++i) {
       const int k = g.Index(i, j);
-      auto gas_at = [&](int i2, int j2) { return interior(i2, j2) && gas[g.Index(i2, j2)]; };
-      const bool beside_gas = gas_at(i - 1, j) || gas_at(i + 1, j) || gas_at(i, js) || gas_at(i, jn);
-      if (gas[k] || (jws.full[k] && (beside_gas || (starved && i == first)))) jws.p_pin[k] = p_in;
+      if (gas[k]) {
+        jws.p_pin[k] = gp[k];
+        continue;
+      }
+      if (!jws.full[k]) continue;
+      // Liquid beside gas: at least the pressure of the gas it touches.
+      double pin = starved && i == first ? p_in : p_cav;
+      auto touch = [&](int i2, int j2) {
+        if (interior(i2, j2) && gas[g.Index(i2, j2)]) pin = std::max(pin, gp[g.Index(i2, j2)]);
+      };
+      touch(i - 1, j), touch(i + 1, j), touch(i, js), touch(i, jn);
+      jws.p_pin[k] = pin;
     }
   }
 }
@@ -292,10 +381,19 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
   Reynolds2DSummary r;
   r.unknowns = nu;
   jws.restarts = 0;
+  jws.complementarity_violation = 0.0;
+  J.expand_pockets = false;
   // As in 1D: a warm start far from the solution moves each front about one
   // node per iteration; past this many the solve restarts once from the
   // column-wise 1D solutions.
   constexpr int kRestartAfter = 12;
+  constexpr int kSingleSwitchAfter = 40;
+  constexpr double kStalledResidual = 1e-6, kStalledViolation = 1e-3;
+  struct {
+    double violation = kStalledViolation, residual = 0.0;
+    std::vector<double> p, theta;
+    std::vector<char> full, gas;
+  } stalled;
   const int limit = std::max(opt.max_iterations, g.nx() + g.nphi());
   const double tol = std::max(opt.tolerance, 1e-11);
   bool refresh = true;
@@ -311,24 +409,54 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
     }
     if (refresh || nonlinear) detail::UpdateProperties2D(oil, iso, in, refresh, ws);
     refresh = false;
+    J.expand_pockets = it >= kSingleSwitchAfter;
     detail::AssembleJfo2D(g, in, ws, jws);
-    UpdatePinnedPressures(g, input, edges, p_cav, jws);
+    UpdatePinnedPressures(g, input, edges, p_cav, ws.p_Pa, jws);
     const double scale = PressureScale(in, edges, p_cav, ws.p_Pa);
     // Natural residuals and the primal–dual switching rule of jfo1d.cpp: a
     // full node below its pinned pressure cavitates, an over-filled
-    // cavitated node (θ > 1) becomes full, all at once.
-    double r_max = 0.0;
-    int switches = 0, active = 0;
+    // cavitated node (θ > 1) becomes full, all at once. Past
+    // kSingleSwitchAfter iterations, as in 1D, only the node with the largest
+    // violation switches, a violation below kStalledViolation not before the
+    // Newton steps on the set have brought the residual below
+    // kStalledResidual, and the iterate with the smallest such violation is
+    // the fallback answer (a meniscus between two nodes with no consistent
+    // discrete set; seed 1, problem 25 at 356°: a one-node pocket behind a
+    // bridge at the inlet of one column, accepted with a violation of 5e-6).
+    const bool one_at_a_time = it >= kSingleSwitchAfter;
+    double r_max = 0.0, worst = 0.0;
+    int switches = 0, active = 0, worst_node = -1;
     for (int q = 0; q < nu; ++q) {
       const int node = s.node_of[q];
+      double violation = 0.0;
       if (jws.full[node]) {
         r_max = std::max(r_max, std::abs(J.residual[q]) / (J.jp_c[q] * scale));
-        if (ws.p_Pa[node] - jws.p_pin[node] < -tol * scale) jws.full[node] = 0, ++switches;
+        if (ws.p_Pa[node] - jws.p_pin[node] < -tol * scale) violation = (jws.p_pin[node] - ws.p_Pa[node]) / scale;
       } else {
         if (J.jt_c[q] > 0.0) r_max = std::max(r_max, std::abs(J.residual[q]) / J.jt_c[q]);
-        if (jws.theta[node] > 1.0 + tol) jws.full[node] = 1, ++switches;
+        if (jws.theta[node] > 1.0 + tol) violation = jws.theta[node] - 1.0;
+      }
+      if (violation > 0.0) {
+        ++switches;
+        if (!one_at_a_time) jws.full[node] = !jws.full[node];
+        else if (violation > worst) worst = violation, worst_node = node;
       }
       active += jws.full[node] ? 0 : 1;
+    }
+    if (one_at_a_time && r_max <= kStalledResidual && worst < stalled.violation) {
+      stalled.violation = worst;
+      stalled.residual = r_max;
+      stalled.p = ws.p_Pa;
+      stalled.theta = jws.theta;
+      stalled.full = jws.full;
+      stalled.gas = jws.inlet_gas;
+    }
+    // A violation below the stalled bound with the residual not yet down:
+    // hold the set for a Newton step, so that the iterate can qualify.
+    const bool hold = one_at_a_time && worst < kStalledViolation && r_max > kStalledResidual;
+    if (worst_node >= 0 && !hold) {
+      jws.full[worst_node] = !jws.full[worst_node];
+      active += jws.full[worst_node] ? -1 : 1;
     }
     r.iterations = it;
     r.active_nodes = active;
@@ -343,7 +471,7 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
       r.converged = true;
       break;
     }
-    UpdatePinnedPressures(g, input, edges, p_cav, jws);
+    UpdatePinnedPressures(g, input, edges, p_cav, ws.p_Pa, jws);
     detail::LoadJfoStep(ws, jws, p_cav, /*load_rhs=*/true);
     detail::SolveJfoStep(ws, jws, opt, &r.krylov_iterations);
     for (int q = 0; q < nu; ++q) {
@@ -358,6 +486,17 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
     }
     SetEdgeFilmFractions(g, input, jws);
     r.iterations = it + 1;
+  }
+  if (!r.converged && !stalled.p.empty()) {
+    ws.p_Pa = stalled.p;
+    jws.theta = stalled.theta;
+    jws.full = stalled.full;
+    jws.inlet_gas = stalled.gas;
+    UpdatePinnedPressures(g, input, edges, p_cav, ws.p_Pa, jws);
+    detail::AssembleJfo2D(g, in, ws, jws);  // fluxes and Jacobian of the accepted iterate
+    r.converged = true;
+    r.residual = stalled.residual;
+    jws.complementarity_violation = stalled.violation;
   }
   std::fill(ws.cavitated.begin(), ws.cavitated.end(), 0);
   for (int q = 0; q < nu; ++q) ws.cavitated[s.node_of[q]] = jws.full[s.node_of[q]] ? 0 : 1;

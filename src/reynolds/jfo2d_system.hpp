@@ -29,6 +29,14 @@ struct Jfo2DWorkspace::Impl {
   /// no pressure-driven liquid flux (k_x = 0). Reset with inlet_gas.
   bool blown_through = false;
   std::vector<char> closed_x;
+  /// Gas pressure of each gas node, and the scratch of its connected regions
+  /// (jfo2d.cpp GasPressures); expand_pockets: the fallback pocket pressures
+  /// are in use (after kSingleSwitchAfter iterations of a solve).
+  std::vector<double> gas_p;
+  bool expand_pockets = false;
+  std::vector<int> gas_region, region_stack;
+  std::vector<double> region_p;
+  std::vector<char> region_edge, region_bridged;
   // Per unknown: mass residual R (divided by dy) [kg/(m·s)], ∂R/∂p of the
   // row's own node and its W, E, S, N neighbours, ∂R/∂θ of own, W, E (the
   // Couette flux is along x only), and the diagonal of A (scales).

@@ -163,6 +163,16 @@ TEST(RobustnessFindings, StarvedFilmBlownThroughIn2D) {
   ExpectJfoCycleSettles(p, SimulateCycle(p));
 }
 
+// A pocket of inlet gas that liquid below p_in surrounds (seed 1, problem 25,
+// 356°, 2D): pinned at p_in it walked downstream one node per iteration and
+// flooded the diverging cavity. When the set has not settled, such a pocket
+// (not behind a one-node bridge) takes the pressure of the liquid around it.
+TEST(RobustnessFindings, StarvedInletPocketIn2DExpandsToTheLiquidAroundIt) {
+  const Problem p = io::LoadProblem(kData + "starved_pocket_expands_2d.toml");
+  ASSERT_EQ(p.film.dimension, FilmDimension::k2D);
+  ExpectJfoCycleSettles(p, SimulateCycle(p));
+}
+
 // A cold start's Swift–Stieber guess that overflows (seed 2, problem 133,
 // 405°): JFO took it for a diverged solve at its first iteration, the radial
 // balance read "film too thin" at every h_m below the root and found none.

@@ -65,6 +65,9 @@ struct Jfo2DWorkspace {
   void ForgetInletGas() { forget_inlet_gas = true; }
   bool forget_inlet_gas = true;  ///< set by ForgetInletGas, cleared by the next solve
   int restarts = 0;             ///< cold restarts of the last solve (diagnostic)
+  /// > 0: the last solve accepted a stalled meniscus with this violation (θ − 1,
+  /// or (p_pin − p)/scale; at most 1e-3, as jfo1d.hpp's).
+  double complementarity_violation = 0.0;
   int slice_iterations = 0;     ///< 1D JFO iterations of the last cold start, all columns
   /// Assembly, Jacobian blocks, factorisation and scratch (jfo2d.cpp).
   struct Impl;
