@@ -48,6 +48,18 @@ namespace {
 // and of the diagonal Newton's step before the modal Newton takes over.
 constexpr int kMaxHalvings = 12;
 constexpr int kDiagonalHalvings = 3;
+// The modal Newton's forward-difference probes move the film of no column
+// by more than kModalProbe h_m. 1e-3 was too coarse a difference for the
+// static start with 20 in-plane modes on the 48 columns of
+// bore_distortion_2d_elastic.toml: its Jacobian gave no descent even for
+// tiny steps (the mismatch stalled at 4.7 µm); 1e-4 to 1e-6 all converge
+// there in 7–8 iterations (elastic_start_test.cpp). When the line search
+// halves a modal step kModalHalvings times without descent, the Jacobian
+// is taken again at the accepted state with a probe ten times smaller (at
+// most down to kSmallestModalProbe, above the film solver's resolution).
+constexpr double kModalProbe = 1e-4;
+constexpr double kSmallestModalProbe = 1e-7;
+constexpr int kModalHalvings = 4;
 
 ring::ElasticRing MakeRing(const ConjunctionModel& model, double dt_s) {
   const Problem& p = model.problem();
@@ -387,7 +399,8 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
   // coupling iterations, their solves are in reynolds_solves).
   double accepted_change = INFINITY, fraction = 0.0, accepted_h = h_guess_m;
   int halvings = 0;
-  bool modal = false;
+  bool modal = false, retake_jacobian = false;
+  double probe_scale = kModalProbe;
   Eigen::VectorXd zeta_base, zeta_step, zeta;
   double h = h_guess_m;
   for (s.iterations = 1;; ++s.iterations) {
@@ -418,7 +431,20 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
       h = accepted_h;
       continue;
     }
-    if (s.change_m >= accepted_change) {
+    if (modal && s.change_m >= accepted_change && halvings >= kModalHalvings &&
+        probe_scale > kSmallestModalProbe) {
+      // The modal step gives no descent: its Jacobian is poor. Back to the
+      // accepted ζ, whose next evaluation is accepted and takes the
+      // Jacobian again with a finer probe.
+      probe_scale *= 0.1;
+      retake_jacobian = true;
+      halvings = 0;
+      zeta = zeta_base;
+      OffsetFromModes(zeta);
+      h = accepted_h;
+      continue;
+    }
+    if (s.change_m >= accepted_change && !retake_jacobian) {
       if (halvings < kMaxHalvings) {
         ++halvings;
         fraction *= 0.5;
@@ -435,6 +461,7 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
     accepted_change = s.change_m;
     accepted_h = h;
     halvings = 0;
+    retake_jacobian = false;
     if (modal) {
       // G(ζ) = ζ' − ζ with ζ' the ring's answer; J = dζ'/dζ − I by forward
       // differences, each probe moving the film by 1e-3 h_m at most.
@@ -445,7 +472,7 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
       CouplingSummary probe;
       for (int k = 0; k < m; ++k) {
         const double reach = w_ring_.col(k).cwiseAbs().maxCoeff();
-        const double eps = reach > 0.0 ? 1e-3 * accepted_h / reach : 1e-12;
+        const double eps = reach > 0.0 ? probe_scale * accepted_h / reach : 1e-12;
         Eigen::VectorXd zk = zeta_base;
         zk(k) += eps;
         OffsetFromModes(zk);
