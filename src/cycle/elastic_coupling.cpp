@@ -61,6 +61,22 @@ constexpr double kModalProbe = 1e-4;
 constexpr double kSmallestModalProbe = 1e-7;
 constexpr int kModalHalvings = 4;
 
+// An update that took the fraction f of the Newton step from a mismatch m
+// and left m' within kModelAgreement of the linear model's (1 − f) m shows
+// that the Jacobian holds over the step: the next updates take it whole.
+constexpr double kModelAgreement = 0.25;
+
+/// The relaxation of the next diagonal Newton update after one that took
+/// `fraction` of its step from mismatch `before` to `after`: 1 when the
+/// linear model predicted `after` (a relaxed iteration on an exact Jacobian
+/// only contracts by 1 − f per update: ω = ½ took 9 balances per step in
+/// BM_CycleElastic2D where the full step takes 2–3), else `relaxation`.
+double TrustedRelaxation(double relaxation, double fraction, double before, double after) {
+  if (!(fraction > 0.0 && fraction < 1.0) || !std::isfinite(before)) return relaxation;
+  const double predicted = (1.0 - fraction) * before;
+  return std::abs(after - predicted) <= kModelAgreement * predicted ? 1.0 : relaxation;
+}
+
 ring::ElasticRing MakeRing(const ConjunctionModel& model, double dt_s) {
   const Problem& p = model.problem();
   if (!model.two_d())
@@ -398,6 +414,12 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
   // differences (one balance per kept in-plane mode; not counted as
   // coupling iterations, their solves are in reynolds_solves).
   double accepted_change = INFINITY, fraction = 0.0, accepted_h = h_guess_m;
+  // The diagonal Newton's updates start at coupling_relaxation and go to
+  // the full step once one update has done what the linear model predicted
+  // (TrustedRelaxation); the trust carries over from the last converged
+  // step (the film and the ring change little from one crank step to the
+  // next) and is withdrawn at the first halving.
+  double relaxation = started_ ? std::max(spec.coupling_relaxation, relaxation_) : spec.coupling_relaxation;
   int halvings = 0;
   bool modal = false, retake_jacobian = false;
   double probe_scale = kModalProbe;
@@ -407,9 +429,11 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
     if (!Evaluate(c, applied, h, ws, s)) return s;
     if (s.change_m <= spec.coupling_tolerance_m) {
       s.converged = true;
+      relaxation_ = modal ? spec.coupling_relaxation : relaxation;
       break;
     }
     if (s.iterations >= spec.max_coupling_iterations) {
+      relaxation_ = spec.coupling_relaxation;
       std::ostringstream os;
       os << "elastic coupling did not converge in " << s.iterations << " iterations: max |change of Delta| = "
          << s.change_m << " m > tolerance " << spec.coupling_tolerance_m << " m";
@@ -447,6 +471,7 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
     if (s.change_m >= accepted_change && !retake_jacobian) {
       if (halvings < kMaxHalvings) {
         ++halvings;
+        relaxation = spec.coupling_relaxation;
         fraction *= 0.5;
         h = accepted_h;
         if (modal) {
@@ -458,6 +483,7 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
         continue;
       }
     }
+    if (!modal) relaxation = TrustedRelaxation(relaxation, fraction, accepted_change, s.change_m);
     accepted_change = s.change_m;
     accepted_h = h;
     halvings = 0;
@@ -515,7 +541,7 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
     for (std::size_t j = 0; j < loads.size(); ++j)
       stiffness[j] = std::max(0.0, (loads[j] - ws.column_load_N_per_m[j] - ws.column_asperity_N_per_m[j]) / dh);
     NewtonDirection(stiffness, h);
-    fraction = spec.coupling_relaxation;
+    fraction = relaxation;
     StepAlong(fraction);
   }
   // The accepted state: Δ in use, and the ring's answer to its loads.
@@ -534,6 +560,7 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
 void ElasticCoupling::Commit() {
   rws_.Commit();
   started_ = true;
+
 }
 
 }  // namespace ringsim::cycle

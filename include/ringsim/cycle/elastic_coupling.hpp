@@ -104,6 +104,10 @@ class ElasticCoupling {
   ring::ElasticRing ring_;
   ring::RingWorkspace rws_;
   bool started_ = false;       ///< a state has been committed
+  /// The diagonal Newton's relaxation at the end of the last converged
+  /// in-plane coupling: the next one starts from it (1 once the full step
+  /// has been trusted; coupling_relaxation again after a halving).
+  double relaxation_ = 0.0;
   double face_to_axis_;        ///< (D/2)/R: load per face length → per neutral-axis length
   std::vector<int> ring_cols_;
   std::vector<double> bore_m_;     ///< R_b − R_0 at every column [m]
