@@ -96,10 +96,12 @@ ring::ElasticRing MakeRing(const ConjunctionModel& model, double dt_s) {
 
 /// Shifts Δ so that its minimum over the ring's columns is 0 (h_m stays the
 /// minimum film, SPEC §3); gap columns (no ring) are kept ≥ 0.
-void ShiftToMinimumZero(const std::vector<int>& ring_cols, std::vector<double>& delta) {
+/// Returns the shift (the minimum before it) [m].
+double ShiftToMinimumZero(const std::vector<int>& ring_cols, std::vector<double>& delta) {
   double lowest = INFINITY;
   for (int j : ring_cols) lowest = std::min(lowest, delta[j]);
   for (double& d : delta) d = std::max(0.0, d - lowest);
+  return lowest;
 }
 
 }  // namespace
@@ -243,11 +245,15 @@ void ElasticCoupling::NewtonDirection(const std::vector<double>& stiffness, doub
   base_offset_ = offset_;
   for (std::size_t j = 0; j < offset_.size(); ++j) direction_[j] = target_[j] - offset_[j];
   for (int r = 0; r < n; ++r) direction_[ring_cols_[r]] = t * delta(r);
+  // The radial balance's answer to it: δh_m = −Σkδ/Σk (the same linear
+  // film), so that the next balance starts next to its root.
+  dh_direction_ = k_sum > 0.0 ? -t * k.dot(delta) / k_sum : 0.0;
 }
 
-void ElasticCoupling::StepAlong(double fraction) {
+double ElasticCoupling::StepAlong(double fraction) {
   for (std::size_t j = 0; j < offset_.size(); ++j) offset_[j] = base_offset_[j] + fraction * direction_[j];
-  ShiftToMinimumZero(ring_cols_, offset_);
+  // The film is h_m + Δ: the shift of Δ to min 0 moves h_m up by as much.
+  return fraction * dh_direction_ + ShiftToMinimumZero(ring_cols_, offset_);
 }
 
 bool ElasticCoupling::Evaluate(ConjunctionCondition& c, double applied, double& h, ConjunctionWorkspace& ws,
@@ -478,7 +484,7 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
           zeta = zeta_base + fraction * zeta_step;
           OffsetFromModes(zeta);
         } else {
-          StepAlong(fraction);
+          h = std::clamp(h + StepAlong(fraction), 0.5 * h, 2.0 * h);
         }
         continue;
       }
@@ -542,7 +548,7 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
       stiffness[j] = std::max(0.0, (loads[j] - ws.column_load_N_per_m[j] - ws.column_asperity_N_per_m[j]) / dh);
     NewtonDirection(stiffness, h);
     fraction = relaxation;
-    StepAlong(fraction);
+    h = std::clamp(h + StepAlong(fraction), 0.5 * h, 2.0 * h);
   }
   // The accepted state: Δ in use, and the ring's answer to its loads.
   s.delta_min_m = s.deflection_min_m = INFINITY;

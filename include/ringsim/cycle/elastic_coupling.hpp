@@ -97,8 +97,10 @@ class ElasticCoupling {
   Eigen::VectorXd ModesFromOffset() const;
   /// The Newton step from Δ (offsets()) into direction_, from base_offset_.
   void NewtonDirection(const std::vector<double>& stiffness, double h_min_m);
-  /// Δ = base_offset_ + fraction · direction_, shifted to min 0.
-  void StepAlong(double fraction);
+  /// Δ = base_offset_ + fraction · direction_, shifted to min 0; returns
+  /// the change of h_m the linearised balance predicts for it (the start of
+  /// the next radial balance) [m].
+  double StepAlong(double fraction);
 
   const ConjunctionModel& model_;
   ring::ElasticRing ring_;
@@ -114,6 +116,7 @@ class ElasticCoupling {
   std::vector<double> offset_;     ///< Δ in use [m]
   std::vector<double> target_;     ///< Δ' = bore − w shifted [m]
   std::vector<double> base_offset_, direction_;  ///< the line search's start and Newton step [m]
+  double dh_direction_ = 0.0;  ///< δh_m = −Σkδ/Σk of the linearised balance for direction_ [m]
   Eigen::VectorXd q_r_, empty_;    ///< net radial load per neutral-axis length [N/m]
   Eigen::MatrixXd w_ring_;         ///< in-plane mode shapes w at the ring's columns
   Eigen::VectorXd length_ring_;    ///< ℓ at the ring's columns [m]
