@@ -33,11 +33,9 @@ void BM_Cycle2DSwiftStieber(benchmark::State& state) {
 // Issue 4 target: the elastic ring coupled to the 2D film, a cycle at 0.5°
 // on 200 × 180 film nodes with ≥ 20 ring modes in ≤ 30 s.
 // problems/bore_distortion_2d_elastic.toml (fired, 2 + 1 µm bore, 48
-// elements) with the step, film grid and in-plane modes of the Args
-// {nodes, phi_nodes, modes}; coupling_iterations_per_step beside the time.
-// With 20 in-plane modes the static start at 0° does not converge yet
-// (docs/theory.md, "Elastic ring in the cycle"): the last Args reports the
-// solver error.
+// elements, relaxation ½) with the step, film grid and in-plane modes of the
+// Args {nodes, phi_nodes, modes} (elements at least 4 per mode);
+// coupling_iterations_per_step beside the time.
 void BM_CycleElastic2D(benchmark::State& state) {
   ringsim::cycle::Problem p = ringsim::io::LoadProblem(RINGSIM_PROBLEMS_DIR "/bore_distortion_2d_elastic.toml");
   p.cycle.crank_step_deg = 0.5;
@@ -53,7 +51,15 @@ void BM_CycleElastic2D(benchmark::State& state) {
   state.counters["coupling_iterations_per_step"] = iterations / runs;
 }
 
-BENCHMARK(BM_CycleElastic2D)->Args({40, 48, 12})->Args({100, 90, 12})->Args({200, 180, 12})->Args({200, 180, 20})->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_CycleElastic2D)
+    ->Args({40, 48, 12})
+    ->Args({40, 48, 20})
+    ->Args({100, 90, 12})
+    ->Args({100, 90, 20})
+    ->Args({200, 180, 12})
+    ->Args({200, 180, 20})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 BENCHMARK(BM_Cycle2DJfo)->Args({50, 45})->Args({100, 90})->Args({200, 180})->Iterations(1)->Unit(benchmark::kSecond);
 BENCHMARK(BM_Cycle2DSwiftStieber)->Args({50, 45})->Args({100, 90})->Iterations(1)->Unit(benchmark::kSecond);

@@ -137,9 +137,11 @@ TEST_P(DistortedBore, ElasticRingConforms) {
               a.summary.fmep_Pa, b.summary.mean_coupling_iterations, b.summary.max_coupling_iterations);
   EXPECT_LT(var_elastic, 0.1 * var_rigid);
   EXPECT_GT(CycleMinimumFilm(b), 2.0 * CycleMinimumFilm(a));
-  // Newton on Δ: a few balances per step; the quasi-static ring with its
-  // damped updates (relaxation ½, linear convergence) needs more.
-  EXPECT_LT(b.summary.mean_coupling_iterations, GetParam() == ring::RingIntegrator::kNewmark ? 4.0 : 12.0);
+  // Newton on Δ: a few balances per step, also for the quasi-static ring
+  // with its damped updates (relaxation ½): once an update has done what
+  // the linear model predicted, the full step is trusted (8.9 balances per
+  // step before, 2.3 with it).
+  EXPECT_LT(b.summary.mean_coupling_iterations, 4.0);
   // The ring bends by about the distortion: Δ's range shrinks from 2 a_2.
   for (const auto& s : b.steps) {
     EXPECT_GT(s.ring_deflection_max_m - s.ring_deflection_min_m, 1.5 * a2) << s.crank_deg;

@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include "ringsim/cycle/elastic_coupling.hpp"
 #include "ringsim/cycle/simulator.hpp"
@@ -22,11 +21,6 @@ namespace ringsim::cycle {
 namespace {
 
 const std::string kDistorted = std::string(RINGSIM_PROBLEMS_DIR) + "/bore_distortion_2d_elastic.toml";
-
-int EnvInt(const char* name, int fallback) {
-  const char* v = std::getenv(name);
-  return v ? std::atoi(v) : fallback;
-}
 
 Problem StartProblem(int nodes, int phi_nodes, int modes, double step_deg) {
   Problem p = io::LoadProblem(kDistorted);
@@ -65,13 +59,40 @@ CouplingSummary StaticStart(const Problem& p) {
 }
 
 TEST(ElasticStart, TwentyModesStaticStartConverges) {
-  const Problem p = StartProblem(EnvInt("RS_NODES", 40), EnvInt("RS_PHI", 48), EnvInt("RS_MODES", 20), 0.5);
+  // The shipped grid (40 × 48) with 20 in-plane modes (80 elements): the
+  // failure reproduced there (and at 30 × 48), not at 90 or 180 columns.
+  const Problem p = StartProblem(40, 48, 20, 0.5);
   const CouplingSummary s = StaticStart(p);
   std::printf("static start, %d in-plane modes, %d x %d film: converged %d, %d iterations, %d solves, change %.3g m, "
               "h_m %.4f um, balance residual %.2e; %s\n",
               p.ring.structure.in_plane_modes, p.reynolds.nodes, p.film.phi_nodes, s.converged, s.iterations,
               s.reynolds_solves, s.change_m, s.balance.h_min_m * 1e6, s.balance.relative_residual, s.message.c_str());
-  EXPECT_TRUE(s.converged) << s.message;
+  ASSERT_TRUE(s.converged) << s.message;
+  EXPECT_LE(s.change_m, p.ring.structure.coupling_tolerance_m);
+  EXPECT_TRUE(s.balance.converged);
+  EXPECT_LE(s.balance.relative_residual, p.cycle.load_tolerance);
+  EXPECT_LT(s.iterations, 20);
+  // The ring bends to follow most of the 2 + 1 µm bore: the film reference
+  // R_b − R_0 − w varies around the ring far less than the bore (6 µm).
+  EXPECT_GT(s.deflection_max_m - s.deflection_min_m, 3e-6);
+  EXPECT_LT(s.delta_max_m - s.delta_min_m, 1.5e-6);
+}
+
+TEST(ElasticStart, TwentyModesFiredCycleIsPeriodicAndBalanced) {
+  // The whole fired cycle with 20 in-plane modes on the 48 columns, at a
+  // coarse step to keep the suite fast: every step converges and balances.
+  Problem p = StartProblem(30, 48, 20, 4.0);
+  const CycleResult r = SimulateCycle(p);
+  std::printf("fired cycle, 20 in-plane modes, 30 x 48 film, 4 deg: %s; FMEP %.1f Pa; %.2f coupling iterations per "
+              "step (max %d); %.2f solves per step\n",
+              r.summary.message.c_str(), r.summary.fmep_Pa, r.summary.mean_coupling_iterations,
+              r.summary.max_coupling_iterations, r.summary.mean_reynolds_solves);
+  EXPECT_EQ(r.summary.termination, CycleTermination::kPeriodic) << r.summary.message;
+  EXPECT_LE(r.summary.max_balance_residual, p.cycle.load_tolerance);
+  for (const auto& s : r.steps) {
+    EXPECT_GE(s.coupling_iterations, 1) << s.crank_deg;
+    EXPECT_LT(s.delta_max_m - s.delta_min_m, 1.5e-6) << s.crank_deg;
+  }
 }
 
 }  // namespace
