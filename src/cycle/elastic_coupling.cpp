@@ -496,7 +496,7 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
     retake_jacobian = false;
     if (modal) {
       // G(ζ) = ζ' − ζ with ζ' the ring's answer; J = dζ'/dζ − I by forward
-      // differences, each probe moving the film by 1e-3 h_m at most.
+      // differences, each probe moving the film by probe_scale h_m at most.
       zeta_base = zeta;
       base_offset_ = offset_;
       const Eigen::VectorXd g = rws_.trial.q.head(m) - zeta_base;
@@ -566,7 +566,6 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
 void ElasticCoupling::Commit() {
   rws_.Commit();
   started_ = true;
-
 }
 
 }  // namespace ringsim::cycle

@@ -39,7 +39,11 @@ struct RingStructureSpec {
   // it stops when no column's film offset Δ_j moves more than the tolerance.
   double coupling_tolerance_m = 1e-9;      ///< max |Δ_j change| of a converged step [m]
   int max_coupling_iterations = 30;        ///< film ↔ ring iterations per crank step [-]
-  double coupling_relaxation = 1.0;        ///< factor on each (Newton) update of Δ, (0, 1] [-]
+  /// Factor on the (Newton) updates of Δ, (0, 1] [-]: the first of a
+  /// crank step's; once an update has done what its linear model predicted
+  /// the later ones (and the next steps') take the full step, until a
+  /// halving (docs/theory.md, "Elastic ring in the cycle", step 4).
+  double coupling_relaxation = 1.0;
   /// Twist (out_of_plane_modes > 0): the step is converged when no ring
   /// column's twist β_j differs from the ring's answer by more than this [rad].
   double twist_tolerance_rad = 1e-6;
