@@ -48,6 +48,34 @@ namespace {
 // and of the diagonal Newton's step before the modal Newton takes over.
 constexpr int kMaxHalvings = 12;
 constexpr int kDiagonalHalvings = 3;
+// The modal Newton's forward-difference probes move the film of no column
+// by more than kModalProbe h_m. 1e-3 was too coarse a difference for the
+// static start with 20 in-plane modes on the 48 columns of
+// bore_distortion_2d_elastic.toml: its Jacobian gave no descent even for
+// tiny steps (the mismatch stalled at 4.7 µm); 1e-4 to 1e-6 all converge
+// there in 7–8 iterations (elastic_start_test.cpp). When the line search
+// halves a modal step kModalHalvings times without descent, the Jacobian
+// is taken again at the accepted state with a probe ten times smaller (at
+// most down to kSmallestModalProbe, above the film solver's resolution).
+constexpr double kModalProbe = 1e-4;
+constexpr double kSmallestModalProbe = 1e-7;
+constexpr int kModalHalvings = 4;
+
+// An update that took the fraction f of the Newton step from a mismatch m
+// and left m' within kModelAgreement of the linear model's (1 − f) m shows
+// that the Jacobian holds over the step: the next updates take it whole.
+constexpr double kModelAgreement = 0.25;
+
+/// The relaxation of the next diagonal Newton update after one that took
+/// `fraction` of its step from mismatch `before` to `after`: 1 when the
+/// linear model predicted `after` (a relaxed iteration on an exact Jacobian
+/// only contracts by 1 − f per update: ω = ½ took 9 balances per step in
+/// BM_CycleElastic2D where the full step takes 2–3), else `relaxation`.
+double TrustedRelaxation(double relaxation, double fraction, double before, double after) {
+  if (!(fraction > 0.0 && fraction < 1.0) || !std::isfinite(before)) return relaxation;
+  const double predicted = (1.0 - fraction) * before;
+  return std::abs(after - predicted) <= kModelAgreement * predicted ? 1.0 : relaxation;
+}
 
 ring::ElasticRing MakeRing(const ConjunctionModel& model, double dt_s) {
   const Problem& p = model.problem();
@@ -68,10 +96,12 @@ ring::ElasticRing MakeRing(const ConjunctionModel& model, double dt_s) {
 
 /// Shifts Δ so that its minimum over the ring's columns is 0 (h_m stays the
 /// minimum film, SPEC §3); gap columns (no ring) are kept ≥ 0.
-void ShiftToMinimumZero(const std::vector<int>& ring_cols, std::vector<double>& delta) {
+/// Returns the shift (the minimum before it) [m].
+double ShiftToMinimumZero(const std::vector<int>& ring_cols, std::vector<double>& delta) {
   double lowest = INFINITY;
   for (int j : ring_cols) lowest = std::min(lowest, delta[j]);
   for (double& d : delta) d = std::max(0.0, d - lowest);
+  return lowest;
 }
 
 }  // namespace
@@ -215,11 +245,15 @@ void ElasticCoupling::NewtonDirection(const std::vector<double>& stiffness, doub
   base_offset_ = offset_;
   for (std::size_t j = 0; j < offset_.size(); ++j) direction_[j] = target_[j] - offset_[j];
   for (int r = 0; r < n; ++r) direction_[ring_cols_[r]] = t * delta(r);
+  // The radial balance's answer to it: δh_m = −Σkδ/Σk (the same linear
+  // film), so that the next balance starts next to its root.
+  dh_direction_ = k_sum > 0.0 ? -t * k.dot(delta) / k_sum : 0.0;
 }
 
-void ElasticCoupling::StepAlong(double fraction) {
+double ElasticCoupling::StepAlong(double fraction) {
   for (std::size_t j = 0; j < offset_.size(); ++j) offset_[j] = base_offset_[j] + fraction * direction_[j];
-  ShiftToMinimumZero(ring_cols_, offset_);
+  // The film is h_m + Δ: the shift of Δ to min 0 moves h_m up by as much.
+  return fraction * dh_direction_ + ShiftToMinimumZero(ring_cols_, offset_);
 }
 
 bool ElasticCoupling::Evaluate(ConjunctionCondition& c, double applied, double& h, ConjunctionWorkspace& ws,
@@ -386,17 +420,26 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
   // differences (one balance per kept in-plane mode; not counted as
   // coupling iterations, their solves are in reynolds_solves).
   double accepted_change = INFINITY, fraction = 0.0, accepted_h = h_guess_m;
+  // The diagonal Newton's updates start at coupling_relaxation and go to
+  // the full step once one update has done what the linear model predicted
+  // (TrustedRelaxation); the trust carries over from the last converged
+  // step (the film and the ring change little from one crank step to the
+  // next) and is withdrawn at the first halving.
+  double relaxation = started_ ? std::max(spec.coupling_relaxation, relaxation_) : spec.coupling_relaxation;
   int halvings = 0;
-  bool modal = false;
+  bool modal = false, retake_jacobian = false;
+  double probe_scale = kModalProbe;
   Eigen::VectorXd zeta_base, zeta_step, zeta;
   double h = h_guess_m;
   for (s.iterations = 1;; ++s.iterations) {
     if (!Evaluate(c, applied, h, ws, s)) return s;
     if (s.change_m <= spec.coupling_tolerance_m) {
       s.converged = true;
+      relaxation_ = modal ? spec.coupling_relaxation : relaxation;
       break;
     }
     if (s.iterations >= spec.max_coupling_iterations) {
+      relaxation_ = spec.coupling_relaxation;
       std::ostringstream os;
       os << "elastic coupling did not converge in " << s.iterations << " iterations: max |change of Delta| = "
          << s.change_m << " m > tolerance " << spec.coupling_tolerance_m << " m";
@@ -418,26 +461,42 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
       h = accepted_h;
       continue;
     }
-    if (s.change_m >= accepted_change) {
+    if (modal && s.change_m >= accepted_change && halvings >= kModalHalvings &&
+        probe_scale > kSmallestModalProbe) {
+      // The modal step gives no descent: its Jacobian is poor. Back to the
+      // accepted ζ, whose next evaluation is accepted and takes the
+      // Jacobian again with a finer probe.
+      probe_scale *= 0.1;
+      retake_jacobian = true;
+      halvings = 0;
+      zeta = zeta_base;
+      OffsetFromModes(zeta);
+      h = accepted_h;
+      continue;
+    }
+    if (s.change_m >= accepted_change && !retake_jacobian) {
       if (halvings < kMaxHalvings) {
         ++halvings;
+        relaxation = spec.coupling_relaxation;
         fraction *= 0.5;
         h = accepted_h;
         if (modal) {
           zeta = zeta_base + fraction * zeta_step;
           OffsetFromModes(zeta);
         } else {
-          StepAlong(fraction);
+          h = std::clamp(h + StepAlong(fraction), 0.5 * h, 2.0 * h);
         }
         continue;
       }
     }
+    if (!modal) relaxation = TrustedRelaxation(relaxation, fraction, accepted_change, s.change_m);
     accepted_change = s.change_m;
     accepted_h = h;
     halvings = 0;
+    retake_jacobian = false;
     if (modal) {
       // G(ζ) = ζ' − ζ with ζ' the ring's answer; J = dζ'/dζ − I by forward
-      // differences, each probe moving the film by 1e-3 h_m at most.
+      // differences, each probe moving the film by probe_scale h_m at most.
       zeta_base = zeta;
       base_offset_ = offset_;
       const Eigen::VectorXd g = rws_.trial.q.head(m) - zeta_base;
@@ -445,7 +504,7 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
       CouplingSummary probe;
       for (int k = 0; k < m; ++k) {
         const double reach = w_ring_.col(k).cwiseAbs().maxCoeff();
-        const double eps = reach > 0.0 ? 1e-3 * accepted_h / reach : 1e-12;
+        const double eps = reach > 0.0 ? probe_scale * accepted_h / reach : 1e-12;
         Eigen::VectorXd zk = zeta_base;
         zk(k) += eps;
         OffsetFromModes(zk);
@@ -488,8 +547,8 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
     for (std::size_t j = 0; j < loads.size(); ++j)
       stiffness[j] = std::max(0.0, (loads[j] - ws.column_load_N_per_m[j] - ws.column_asperity_N_per_m[j]) / dh);
     NewtonDirection(stiffness, h);
-    fraction = spec.coupling_relaxation;
-    StepAlong(fraction);
+    fraction = relaxation;
+    h = std::clamp(h + StepAlong(fraction), 0.5 * h, 2.0 * h);
   }
   // The accepted state: Δ in use, and the ring's answer to its loads.
   s.delta_min_m = s.deflection_min_m = INFINITY;

@@ -97,19 +97,26 @@ class ElasticCoupling {
   Eigen::VectorXd ModesFromOffset() const;
   /// The Newton step from Δ (offsets()) into direction_, from base_offset_.
   void NewtonDirection(const std::vector<double>& stiffness, double h_min_m);
-  /// Δ = base_offset_ + fraction · direction_, shifted to min 0.
-  void StepAlong(double fraction);
+  /// Δ = base_offset_ + fraction · direction_, shifted to min 0; returns
+  /// the change of h_m the linearised balance predicts for it (the start of
+  /// the next radial balance) [m].
+  double StepAlong(double fraction);
 
   const ConjunctionModel& model_;
   ring::ElasticRing ring_;
   ring::RingWorkspace rws_;
   bool started_ = false;       ///< a state has been committed
+  /// The diagonal Newton's relaxation at the end of the last converged
+  /// in-plane coupling: the next one starts from it (1 once the full step
+  /// has been trusted; coupling_relaxation again after a halving).
+  double relaxation_ = 0.0;
   double face_to_axis_;        ///< (D/2)/R: load per face length → per neutral-axis length
   std::vector<int> ring_cols_;
   std::vector<double> bore_m_;     ///< R_b − R_0 at every column [m]
   std::vector<double> offset_;     ///< Δ in use [m]
   std::vector<double> target_;     ///< Δ' = bore − w shifted [m]
   std::vector<double> base_offset_, direction_;  ///< the line search's start and Newton step [m]
+  double dh_direction_ = 0.0;  ///< δh_m = −Σkδ/Σk of the linearised balance for direction_ [m]
   Eigen::VectorXd q_r_, empty_;    ///< net radial load per neutral-axis length [N/m]
   Eigen::MatrixXd w_ring_;         ///< in-plane mode shapes w at the ring's columns
   Eigen::VectorXd length_ring_;    ///< ℓ at the ring's columns [m]
