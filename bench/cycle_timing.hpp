@@ -14,7 +14,7 @@ namespace ringsim::bench {
 template <typename Each = void (*)(const cycle::CycleResult&)>
 inline void TimeCycles(benchmark::State& state, const cycle::Problem& p, Each each = [](const cycle::CycleResult&) {}) {
   const double steps_per_cycle = std::round(720.0 / p.cycle.crank_step_deg);
-  double cycles = 0.0, solves = 0.0, runs = 0.0;
+  double cycles = 0.0, solves = 0.0, runs = 0.0, fmep = 0.0;
   for (auto _ : state) {
     cycle::CycleResult r;
     try {
@@ -30,7 +30,12 @@ inline void TimeCycles(benchmark::State& state, const cycle::Problem& p, Each ea
     cycles += steps / steps_per_cycle;
     solves += r.summary.mean_reynolds_solves;
     runs += 1.0;
-    benchmark::DoNotOptimize(r.summary.fmep_Pa);
+    // A const copy: with the non-const DoNotOptimize ("+m,r") GCC 12 wrote
+    // the register holding mean_reynolds_solves back into
+    // r.summary.fmep_Pa, which `each` and the counter would then read.
+    const double fmep_Pa = r.summary.fmep_Pa;
+    benchmark::DoNotOptimize(fmep_Pa);
+    fmep += fmep_Pa;
     each(r);
   }
   state.counters["cycles_per_run"] = cycles / runs;
@@ -38,6 +43,7 @@ inline void TimeCycles(benchmark::State& state, const cycle::Problem& p, Each ea
   state.counters["s_per_cycle"] =
       benchmark::Counter(cycles, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["solves_per_step"] = solves / runs;
+  state.counters["fmep_Pa"] = fmep / runs;  // the answer timed, to compare runs
 }
 
 }  // namespace ringsim::bench

@@ -38,7 +38,8 @@ void BM_Section20kTotal(benchmark::State& state) {
   for (auto _ : state) {
     const SectionModel model(spec);
     const SectionResult r = SolveSection(model, loads);
-    benchmark::DoNotOptimize(r.von_mises_max.value);
+    const double von_mises = r.von_mises_max.value;  // a const copy, as cycle_timing.hpp
+    benchmark::DoNotOptimize(von_mises);
     state.counters["elements"] = r.summary.elements;
     state.counters["dofs"] = r.summary.free_dofs;
     state.counters["assemble_s"] = r.summary.assemble_s;
