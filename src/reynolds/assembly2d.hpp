@@ -45,6 +45,7 @@ struct Reynolds2DWorkspace::Impl {
   // iterative step and its scratch (line_krylov2d.hpp).
   std::vector<int> nb_w, nb_e, nb_s, nb_n;
   std::vector<double> op_c, op_w, op_e, op_s, op_n;
+  std::vector<double> krylov_weight;  ///< the outer test's row weights (line_krylov2d.hpp OuterStop)
   detail::LineKrylovScratch krylov;
   Eigen::SparseMatrix<double> matrix;
   Eigen::VectorXd rhs, step;

@@ -357,6 +357,20 @@ void SwitchAndMeasure(const Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, double
   }
 }
 
+/// The outer stop of a Newton step on the current set (line_krylov2d.hpp
+/// OuterStop): SwitchAndMeasure's test in the residual's units, full rows
+/// |R|/(∂R/∂p · scale), cavitated rows |R|/(∂R/∂θ) (none without a θ
+/// equation), at a tenth of the stopping level (inexact Newton).
+detail::OuterStop StepWeights(const Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, double scale, double tol) {
+  const Impl2D& s = *ws.impl;
+  ImplJfo& J = *jws.impl;
+  const int nu = static_cast<int>(s.node_of.size());
+  J.krylov_weight.resize(nu);
+  for (int q = 0; q < nu; ++q)
+    J.krylov_weight[q] = jws.full[s.node_of[q]] ? 1.0 / (J.jp_c[q] * scale) : (J.jt_c[q] > 0.0 ? 1.0 / J.jt_c[q] : 0.0);
+  return {J.krylov_weight.data(), 0.1 * tol};
+}
+
 }  // namespace
 
 Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds2DOptions& opt,
@@ -496,7 +510,7 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
     }
     UpdatePinnedPressures(g, input, edges, p_cav, ws.p_Pa, jws);
     detail::LoadJfoStep(ws, jws, p_cav, /*load_rhs=*/true);
-    detail::SolveJfoStep(ws, jws, opt, &r.krylov_iterations);
+    detail::SolveJfoStep(ws, jws, opt, &r.krylov_iterations, StepWeights(ws, jws, scale, tol));
     for (int q = 0; q < nu; ++q) {
       const int node = s.node_of[q];
       if (jws.full[node]) {
@@ -674,20 +688,21 @@ double MeanColumnLoad(const Grid2D& g, const std::vector<double>& p) {
 /// by SolveJfoStep on the same operator; δ0 → J.step0, y → J.dz_dh.
 /// *dW0, *dW_dh: the mean column load's change along δ0 and along y per
 /// unit δh [N/m, N/m per m]; cavitated nodes move to their pinned pressure.
-void BorderedStep2D(const Grid2D& g, const Reynolds2DInput& in, const Reynolds2DOptions& opt,
-                    Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, int* krylov, double* dW0, double* dW_dh) {
+void BorderedStep2D(const Grid2D& g, const Reynolds2DInput& in, const Reynolds2DOptions& opt, double scale,
+                    double tol, Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, int* krylov, double* dW0,
+                    double* dW_dh) {
   const Impl2D& s = *ws.impl;
   ImplJfo& J = *jws.impl;
   const int nu = static_cast<int>(s.node_of.size());
   detail::LoadJfoStep(ws, jws, J.p_cav, /*load_rhs=*/true);
-  detail::SolveJfoStep(ws, jws, opt, krylov);
+  detail::SolveJfoStep(ws, jws, opt, krylov, StepWeights(ws, jws, scale, tol));
   J.step0 = J.step;
   FilmShiftColumn(g, in, ws, jws);
   // y only steers h_m (its error enters δz times δh, which vanishes at
   // the root): a looser stop saves a Krylov iteration of the three.
   Reynolds2DOptions loose = opt;
   loose.krylov_tolerance = std::max(opt.krylov_tolerance, 1e-6);
-  detail::SolveJfoStep(ws, jws, loose, krylov);
+  detail::SolveJfoStep(ws, jws, loose, krylov, {}, /*same_operator=*/true);
   double w0 = 0.0, wh = 0.0;
   for (int r = 0; r < nu; ++r) {
     const int node = s.node_of[r];
@@ -796,7 +811,7 @@ FilmLoadResult SolveJfo2DWithLoad(const Grid2D& g, const lubricant::Lubricant& o
     }
     // δz = δ0 + y δh; the load row W + δW0 + (dW/dh) δh + W_a + W_a' δh = applied gives δh.
     double dW0, dW_dh;
-    BorderedStep2D(g, in, opt, ws, jws, &krylov, &dW0, &dW_dh);
+    BorderedStep2D(g, in, opt, scale, tol, ws, jws, &krylov, &dW0, &dW_dh);
     slope = dW_dh + dw_a;
     if (!std::isfinite(slope) || !(slope < 0.0)) break;  // not a decreasing load: fall back
     double h_next = std::clamp(h - (residual + dW0) / slope, 0.25 * h, 4.0 * h);

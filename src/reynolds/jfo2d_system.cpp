@@ -164,7 +164,7 @@ void LoadJfoStep(const Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, double p_ca
 }
 
 void SolveJfoStep(const Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, const Reynolds2DOptions& opt,
-                  int* krylov_iterations) {
+                  int* krylov_iterations, OuterStop outer, bool same_operator) {
   const auto& s = *ws.impl;
   auto& J = *jws.impl;
   const int nu = static_cast<int>(s.node_of.size());
@@ -181,7 +181,9 @@ void SolveJfoStep(const Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, const Reyn
     op.s = J.op_s.data();
     op.n = J.op_n.data();
     int its = 0;
-    const bool ok = SolveLineBicgstab(op, J.rhs, J.step, J.krylov, opt.krylov_tolerance, opt.krylov_max_iterations, &its);
+    const bool ok =
+        SolveLineBicgstab(op, J.rhs, J.step, J.krylov, opt.krylov_tolerance, opt.krylov_max_iterations, &its, outer,
+                          same_operator);
     *krylov_iterations += its;
     if (ok) return;
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "assembly2d.hpp"
+#include "line_krylov2d.hpp"
 #include "line_operator2d.hpp"
 #include "ringsim/reynolds/jfo1d.hpp"
 #include "ringsim/reynolds/jfo2d.hpp"
@@ -44,6 +45,7 @@ struct Jfo2DWorkspace::Impl {
   // The mixed-unknown step: operator rows, right side, solution.
   std::vector<double> op_c, op_w, op_e, op_s, op_n;
   Eigen::VectorXd rhs, step;
+  std::vector<double> krylov_weight;  ///< the outer test's row weights (StepWeights in jfo2d.cpp)
   Eigen::SparseMatrix<double> matrix;  ///< same pattern as the Swift–Stieber one
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
   bool lu_analyzed = false;
@@ -85,11 +87,13 @@ void AssembleJfo2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspa
 void LoadJfoStep(const Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, double p_cav, bool load_rhs);
 
 /// Solves the loaded step (op_*, rhs → step): x-line BiCGSTAB when asked
-/// and it converges, otherwise SparseLU (analysis once per grid). Adds the
-/// Krylov iterations to *krylov_iterations. Throws SolverError when the
-/// factorisation fails.
+/// and it converges (to opt.krylov_tolerance or the outer stop), otherwise
+/// SparseLU (analysis once per grid). `same_operator`: op_* unchanged since
+/// the last call (a second right-hand side; the line factors are reused).
+/// Adds the Krylov iterations to *krylov_iterations. Throws SolverError
+/// when the factorisation fails.
 void SolveJfoStep(const Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, const Reynolds2DOptions& opt,
-                  int* krylov_iterations);
+                  int* krylov_iterations, OuterStop outer = {}, bool same_operator = false);
 
 }  // namespace detail
 }  // namespace ringsim::reynolds

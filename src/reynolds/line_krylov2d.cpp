@@ -4,6 +4,7 @@
 // removed, cavitated rows δ = rhs.
 #include "line_krylov2d.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ringsim::reynolds::detail {
@@ -128,9 +129,11 @@ void Precondition(const LineKrylovScratch& k, const VectorXd& b, VectorXd& z) {
 }  // namespace
 
 bool SolveLineBicgstab(const LineOperator2D& op, const VectorXd& rhs, VectorXd& x, LineKrylovScratch& k,
-                       double rel_tol, int max_iterations, int* iterations) {
+                       double rel_tol, int max_iterations, int* iterations, OuterStop outer,
+                       bool same_operator) {
   const int nu = op.size;
-  if (!FactorLines(op, k)) {
+  if (!(same_operator && k.factored && static_cast<int>(k.inv.size()) == nu)) k.factored = FactorLines(op, k);
+  if (!k.factored) {
     *iterations = 0;
     return false;  // the caller falls back to the direct solve
   }
@@ -146,6 +149,13 @@ bool SolveLineBicgstab(const LineOperator2D& op, const VectorXd& rhs, VectorXd& 
   const double bnorm = rhs.norm();
   *iterations = 0;
   if (bnorm == 0.0) return true;
+  auto good_enough = [&](const VectorXd& r) {
+    if (r.norm() <= rel_tol * bnorm) return true;
+    if (outer.weight == nullptr) return false;
+    double worst = 0.0;
+    for (int i = 0; i < nu; ++i) worst = std::max(worst, outer.weight[i] * std::abs(r[i]));
+    return worst <= outer.abs_tol;
+  };
   double rho = 1.0, alpha = 1.0, omega = 1.0;
   for (int it = 1; it <= max_iterations; ++it) {
     *iterations = it;
@@ -157,7 +167,7 @@ bool SolveLineBicgstab(const LineOperator2D& op, const VectorXd& rhs, VectorXd& 
     Apply(op, k, k.y, k.v);
     alpha = rho_new / k.rhat.dot(k.v);
     k.sv = k.r - alpha * k.v;
-    if (k.sv.norm() <= rel_tol * bnorm) {
+    if (good_enough(k.sv)) {
       x += alpha * k.y;
       return true;
     }
@@ -169,14 +179,14 @@ bool SolveLineBicgstab(const LineOperator2D& op, const VectorXd& rhs, VectorXd& 
     x += alpha * k.y + omega * k.z;
     k.r = k.sv - omega * k.t;
     rho = rho_new;
-    if (k.r.norm() <= rel_tol * bnorm) return true;
+    if (good_enough(k.r)) return true;
     if (omega == 0.0) return false;
   }
   return false;
 }
 
 bool SolveStepLineBicgstab(const Reynolds2DWorkspace& ws, Reynolds2DWorkspace::Impl& s, double rel_tol,
-                           int max_iterations, int* iterations) {
+                           int max_iterations, int* iterations, double outer_tol) {
   // Pinned (cavitated) rows are identity rows, pinned columns are removed.
   const int nu = static_cast<int>(s.node_of.size());
   for (auto* v : {&s.op_c, &s.op_w, &s.op_e, &s.op_s, &s.op_n}) v->resize(nu);
@@ -201,7 +211,15 @@ bool SolveStepLineBicgstab(const Reynolds2DWorkspace& ws, Reynolds2DWorkspace::I
   op.e = s.op_e.data();
   op.s = s.op_s.data();
   op.n = s.op_n.data();
-  return SolveLineBicgstab(op, s.rhs, s.step, s.krylov, rel_tol, max_iterations, iterations);
+  // The outer test (reynolds2d.cpp): F/A_ii on free rows, the gap on pinned
+  // ones; after a step on this set F_new = −residual on the free rows.
+  OuterStop outer;
+  if (outer_tol > 0.0) {
+    s.krylov_weight.resize(nu);
+    for (int r = 0; r < nu; ++r) s.krylov_weight[r] = pinned(r) ? 1.0 : 1.0 / s.a_diag[r];
+    outer = {s.krylov_weight.data(), outer_tol};
+  }
+  return SolveLineBicgstab(op, s.rhs, s.step, s.krylov, rel_tol, max_iterations, iterations, outer);
 }
 
 }  // namespace ringsim::reynolds::detail

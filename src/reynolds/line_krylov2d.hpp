@@ -11,15 +11,31 @@
 
 namespace ringsim::reynolds::detail {
 
-/// Solves op · x = rhs to ‖r‖ ≤ rel_tol ‖rhs‖ from x = 0. Returns false
-/// when it does not get there in max_iterations or breaks down (the caller
-/// then falls back to a direct solve). *iterations receives the count.
+/// The outer iteration's own stop for a Newton step (inexact Newton): the
+/// step is good enough once max_r weight[r]·|residual_r| ≤ abs_tol, i.e.
+/// once the residual it leaves is below the outer tolerance in the outer
+/// test's units (rows of F over their diagonal, pinned rows in pressure).
+/// Empty weight: only the relative stop.
+struct OuterStop {
+  const double* weight = nullptr;
+  double abs_tol = 0.0;
+};
+
+/// Solves op · x = rhs to ‖r‖ ≤ rel_tol ‖rhs‖ (or the outer stop) from
+/// x = 0. Returns false when it does not get there in max_iterations or
+/// breaks down (the caller then falls back to a direct solve).
+/// *iterations receives the count. `same_operator`: op is the one of the
+/// last call on this scratch, whose line factors are reused (a second
+/// right-hand side).
 bool SolveLineBicgstab(const LineOperator2D& op, const Eigen::VectorXd& rhs, Eigen::VectorXd& x,
-                       LineKrylovScratch& scratch, double rel_tol, int max_iterations, int* iterations);
+                       LineKrylovScratch& scratch, double rel_tol, int max_iterations, int* iterations,
+                       OuterStop outer = {}, bool same_operator = false);
 
 /// The Swift–Stieber step of reynolds2d.cpp: the system of FillStep
 /// (s.rhs → s.step) with the row values j_* and cavitated rows pinned.
+/// outer_tol > 0: also stop once every free row's |F|/A_ii and every
+/// pinned row's gap error would be ≤ outer_tol [Pa] after the step.
 bool SolveStepLineBicgstab(const Reynolds2DWorkspace& ws, Reynolds2DWorkspace::Impl& s, double rel_tol,
-                           int max_iterations, int* iterations);
+                           int max_iterations, int* iterations, double outer_tol = 0.0);
 
 }  // namespace ringsim::reynolds::detail

@@ -26,6 +26,7 @@ struct LineKrylovScratch {
   /// as [line_begin[l], line_begin[l + 1]).
   std::vector<double> w, e, s, n;
   std::vector<int> nb_s, nb_n, line_begin;
+  bool factored = false;  ///< the factors above are those of the last operator
   Eigen::VectorXd r, rhat, p, v, y, z, t, sv;
 };
 

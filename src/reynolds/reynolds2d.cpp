@@ -271,9 +271,12 @@ Reynolds2DSummary SolveActiveSet(const Grid2D& g, const lubricant::Lubricant& oi
     if (it == limit) break;
     FillStep(ws, p_cav, s);
     int krylov_iterations = 0;
+    // Inexact Newton: the step need only leave a residual a tenth of the
+    // stopping level (the next test is on the natural residual).
+    const double outer_tol = 0.1 * std::max(opt.tolerance, 1e-11) * scale;
     const bool iterative = opt.linear_solver == LinearSolver2D::kLineBicgstab &&
-                           detail::SolveStepLineBicgstab(ws, s, opt.krylov_tolerance,
-                                                         opt.krylov_max_iterations, &krylov_iterations);
+                           detail::SolveStepLineBicgstab(ws, s, opt.krylov_tolerance, opt.krylov_max_iterations,
+                                                         &krylov_iterations, outer_tol);
     r.krylov_iterations += krylov_iterations;
     if (!iterative) Factorise(!nonlinear, s);
     for (int q = 0; q < nu; ++q) ws.p_Pa[s.node_of[q]] += s.step[q];
