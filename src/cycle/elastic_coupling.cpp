@@ -405,6 +405,23 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
 
 CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double applied, double h_guess_m,
                                              ConjunctionWorkspace& ws) {
+  // Full steps (TrustedRelaxation) cut the coupling iterations about 3×;
+  // should they oscillate until max_coupling_iterations or throw the film
+  // into a state its solver does not converge from, the step is done again
+  // from its start with the relaxed updates alone.
+  const auto& spec = model_.problem().ring.structure;
+  const std::vector<double> entry_offset = offset_;
+  CouplingSummary s = StepInPlaneOnce(c, applied, h_guess_m, ws, /*trust=*/true);
+  if (s.converged || !(spec.coupling_relaxation < 1.0)) return s;
+  offset_ = entry_offset;
+  CouplingSummary relaxed = StepInPlaneOnce(c, applied, h_guess_m, ws, /*trust=*/false);
+  relaxed.iterations += s.iterations;
+  relaxed.reynolds_solves += s.reynolds_solves;
+  return relaxed;
+}
+
+CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double applied, double h_guess_m,
+                                                 ConjunctionWorkspace& ws, bool trust) {
   const auto& spec = model_.problem().ring.structure;
   CouplingSummary s;
   std::vector<double> loads(offset_.size()), stiffness(offset_.size());
@@ -422,10 +439,11 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
   double accepted_change = INFINITY, fraction = 0.0, accepted_h = h_guess_m;
   // The diagonal Newton's updates start at coupling_relaxation and go to
   // the full step once one update has done what the linear model predicted
-  // (TrustedRelaxation); the trust carries over from the last converged
-  // step (the film and the ring change little from one crank step to the
-  // next) and is withdrawn at the first halving.
-  double relaxation = started_ ? std::max(spec.coupling_relaxation, relaxation_) : spec.coupling_relaxation;
+  // (TrustedRelaxation), within this crank step, until the first halving.
+  // Carried over to the next crank step it made the robustness sweep fail
+  // on three 2D elastic draws (seed 2: 34, 214, 230; docs/reliability.md)
+  // and saved no time in BM_CycleElastic2D.
+  double relaxation = spec.coupling_relaxation;
   int halvings = 0;
   bool modal = false, retake_jacobian = false;
   double probe_scale = kModalProbe;
@@ -435,11 +453,9 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
     if (!Evaluate(c, applied, h, ws, s)) return s;
     if (s.change_m <= spec.coupling_tolerance_m) {
       s.converged = true;
-      relaxation_ = modal ? spec.coupling_relaxation : relaxation;
       break;
     }
     if (s.iterations >= spec.max_coupling_iterations) {
-      relaxation_ = spec.coupling_relaxation;
       std::ostringstream os;
       os << "elastic coupling did not converge in " << s.iterations << " iterations: max |change of Delta| = "
          << s.change_m << " m > tolerance " << spec.coupling_tolerance_m << " m";
@@ -489,7 +505,7 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
         continue;
       }
     }
-    if (!modal) relaxation = TrustedRelaxation(relaxation, fraction, accepted_change, s.change_m);
+    if (!modal && trust) relaxation = TrustedRelaxation(relaxation, fraction, accepted_change, s.change_m);
     accepted_change = s.change_m;
     accepted_h = h;
     halvings = 0;

@@ -360,7 +360,7 @@ void SwitchAndMeasure(const Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, double
 /// The outer stop of a Newton step on the current set (line_krylov2d.hpp
 /// OuterStop): SwitchAndMeasure's test in the residual's units, full rows
 /// |R|/(∂R/∂p · scale), cavitated rows |R|/(∂R/∂θ) (none without a θ
-/// equation), at a tenth of the stopping level (inexact Newton).
+/// equation), at kOuterStopFraction of the stopping level (inexact Newton).
 detail::OuterStop StepWeights(const Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, double scale, double tol) {
   const Impl2D& s = *ws.impl;
   ImplJfo& J = *jws.impl;
@@ -368,7 +368,7 @@ detail::OuterStop StepWeights(const Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws
   J.krylov_weight.resize(nu);
   for (int q = 0; q < nu; ++q)
     J.krylov_weight[q] = jws.full[s.node_of[q]] ? 1.0 / (J.jp_c[q] * scale) : (J.jt_c[q] > 0.0 ? 1.0 / J.jt_c[q] : 0.0);
-  return {J.krylov_weight.data(), 0.1 * tol};
+  return {J.krylov_weight.data(), detail::kOuterStopFraction * tol};
 }
 
 }  // namespace

@@ -16,6 +16,10 @@ namespace ringsim::reynolds::detail {
 /// once the residual it leaves is below the outer tolerance in the outer
 /// test's units (rows of F over their diagonal, pinned rows in pressure).
 /// Empty weight: only the relative stop.
+/// The fraction of the outer stopping level a Newton step's residual is
+/// left at (the next natural-residual test then passes on the same set).
+inline constexpr double kOuterStopFraction = 0.1;
+
 struct OuterStop {
   const double* weight = nullptr;
   double abs_tol = 0.0;

@@ -271,9 +271,9 @@ Reynolds2DSummary SolveActiveSet(const Grid2D& g, const lubricant::Lubricant& oi
     if (it == limit) break;
     FillStep(ws, p_cav, s);
     int krylov_iterations = 0;
-    // Inexact Newton: the step need only leave a residual a tenth of the
+    // Inexact Newton: the step need only leave a residual well below the
     // stopping level (the next test is on the natural residual).
-    const double outer_tol = 0.1 * std::max(opt.tolerance, 1e-11) * scale;
+    const double outer_tol = detail::kOuterStopFraction * std::max(opt.tolerance, 1e-11) * scale;
     const bool iterative = opt.linear_solver == LinearSolver2D::kLineBicgstab &&
                            detail::SolveStepLineBicgstab(ws, s, opt.krylov_tolerance, opt.krylov_max_iterations,
                                                          &krylov_iterations, outer_tol);

@@ -82,9 +82,14 @@ class ElasticCoupling {
   const ring::ElasticRing& ring() const { return ring_; }
 
  private:
-  /// The in-plane coupling at the twist in c.column_twist_rad.
+  /// The in-plane coupling at the twist in c.column_twist_rad. When it
+  /// fails with full steps allowed (trusted relaxation), it runs once more
+  /// from the Δ it started at with coupling_relaxation throughout.
   CouplingSummary StepInPlane(ConjunctionCondition c, double applied_N_per_m, double h_guess_m,
                               ConjunctionWorkspace& ws);
+  /// One attempt; `trust`: the relaxation may go to the full step.
+  CouplingSummary StepInPlaneOnce(ConjunctionCondition c, double applied_N_per_m, double h_guess_m,
+                                  ConjunctionWorkspace& ws, bool trust);
   void NetLoads(const ConjunctionWorkspace& ws);
   void Deflect();
   /// Radial balance at Δ (offsets()), the ring's answer and the mismatch
@@ -106,10 +111,6 @@ class ElasticCoupling {
   ring::ElasticRing ring_;
   ring::RingWorkspace rws_;
   bool started_ = false;       ///< a state has been committed
-  /// The diagonal Newton's relaxation at the end of the last converged
-  /// in-plane coupling: the next one starts from it (1 once the full step
-  /// has been trusted; coupling_relaxation again after a halving).
-  double relaxation_ = 0.0;
   double face_to_axis_;        ///< (D/2)/R: load per face length → per neutral-axis length
   std::vector<int> ring_cols_;
   std::vector<double> bore_m_;     ///< R_b − R_0 at every column [m]
