@@ -149,12 +149,21 @@ bool SolveLineBicgstab(const LineOperator2D& op, const VectorXd& rhs, VectorXd& 
   const double bnorm = rhs.norm();
   *iterations = 0;
   if (bnorm == 0.0) return true;
+  // A NaN anywhere is never good enough, so a breakdown is not accepted
+  // as converged (std::isnan: quiet, no FP trap).
   auto good_enough = [&](const VectorXd& r) {
-    if (r.norm() <= rel_tol * bnorm) return true;
+    const double norm = r.norm();
+    if (!std::isfinite(norm)) return false;
+    if (norm <= rel_tol * bnorm) return true;
     if (outer.weight == nullptr) return false;
     double worst = 0.0;
-    for (int i = 0; i < nu; ++i) worst = std::max(worst, outer.weight[i] * std::abs(r[i]));
-    return worst <= outer.abs_tol;
+    bool nan = false;
+    for (int i = 0; i < nu; ++i) {
+      const double v = outer.weight[i] * std::abs(r[i]);
+      nan |= std::isnan(v);
+      worst = v > worst ? v : worst;
+    }
+    return !nan && worst <= outer.abs_tol;
   };
   double rho = 1.0, alpha = 1.0, omega = 1.0;
   for (int it = 1; it <= max_iterations; ++it) {
