@@ -667,20 +667,19 @@ Jfo2DMassBalance ComputeJfo2DMassBalance(const Grid2D& g, const Jfo2DInput& inpu
 
 namespace {
 
-/// Mean over the columns outside the gap of ∫ p dx (trapezoid) [N/m].
-double MeanColumnLoad(const Grid2D& g, const std::vector<double>& p) {
-  const int nx = g.nx();
+/// Columns outside the ring gap: those whose film loads the ring.
+int RingColumns(const Grid2D& g) {
+  return static_cast<int>(std::count(g.gap_column.begin(), g.gap_column.end(), 0));
+}
+
+/// Mean over the columns outside the gap of ∫ p dx (LoadPerLength) [N/m].
+double MeanColumnLoad(const Grid2D& g, const Reynolds2DWorkspace& ws) {
+  const std::vector<double> w = LoadPerLength(g, ws, 0.0);
   double sum = 0.0;
-  int columns = 0;
-  for (int j = 0; j < g.nphi(); ++j) {
-    if (g.gap_column[j]) continue;
-    const double* c = p.data() + g.Index(0, j);
-    double w = 0.5 * (c[0] + c[nx - 1]);
-    for (int i = 1; i + 1 < nx; ++i) w += c[i];
-    sum += w;
-    ++columns;
-  }
-  return columns > 0 ? sum * g.x.dx_m / columns : 0.0;
+  for (int j = 0; j < g.nphi(); ++j)
+    if (!g.gap_column[j]) sum += w[j];
+  const int columns = RingColumns(g);
+  return columns > 0 ? sum / columns : 0.0;
 }
 
 /// The bordered step (film_balance.hpp): J δ0 = −R with the pinned
@@ -714,8 +713,7 @@ void BorderedStep2D(const Grid2D& g, const Reynolds2DInput& in, const Reynolds2D
       w0 += jws.p_pin[node] - ws.p_Pa[node];
     }
   }
-  int columns = 0;
-  for (char c : g.gap_column) columns += c ? 0 : 1;
+  const int columns = RingColumns(g);
   const double per_column = columns > 0 ? g.x.dx_m / columns : 0.0;  // interior nodes: trapezoid weight 1
   *dW0 = w0 * per_column;
   *dW_dh = wh * per_column;
@@ -791,7 +789,7 @@ FilmLoadResult SolveJfo2DWithLoad(const Grid2D& g, const lubricant::Lubricant& o
     int switches = 0, active = 0;
     SwitchAndMeasure(ws, jws, scale, tol, &r_max, &switches, &active);
     double dw_a;
-    const double residual = RecordLoadBalance(bal, h, MeanColumnLoad(g, ws.p_Pa), r, &dw_a);
+    const double residual = RecordLoadBalance(bal, h, MeanColumnLoad(g, ws), r, &dw_a);
     r.reynolds.iterations = it;
     r.reynolds.active_nodes = active;
     r.reynolds.change = r_max;
