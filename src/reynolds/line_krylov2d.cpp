@@ -12,13 +12,18 @@ namespace {
 
 using Eigen::VectorXd;
 
-/// The x-lines of op (rows [line_begin[l], line_begin[l + 1])) and its
-/// coefficients with absent neighbours as 0 on a valid index. False when
-/// the rows are not the documented layout (x-lines contiguous in r), left
-/// to the direct solve.
+/// The x-lines of op (rows [line_begin[l], line_begin[l + 1])) and the S/N
+/// neighbour indices with an absent neighbour as the row itself (its
+/// coefficient is 0 by the LineOperator2D contract), so that the product
+/// has no branches. These depend on the pattern only, which is fixed for
+/// the life of a scratch (both live in one workspace Impl), so they are
+/// built once. False when the rows are not the documented layout (x-lines
+/// contiguous in r), left to the direct solve.
 bool BuildLines(const LineOperator2D& op, LineKrylovScratch& k) {
   const int nu = op.size;
-  for (auto* v : {&k.w, &k.e, &k.s, &k.n}) v->resize(nu);
+  if (k.pattern_size == nu) return k.pattern_ok;
+  k.pattern_size = nu;
+  k.pattern_ok = false;
   k.nb_s.resize(nu);
   k.nb_n.resize(nu);
   k.line_begin.clear();
@@ -27,14 +32,11 @@ bool BuildLines(const LineOperator2D& op, LineKrylovScratch& k) {
     if (!first && op.nb_w[r] != r - 1) return false;
     if (!last && (op.nb_e[r] != r + 1 || r + 1 >= nu || op.nb_w[r + 1] != r)) return false;
     if (first) k.line_begin.push_back(r);
-    k.w[r] = first ? 0.0 : op.w[r];
-    k.e[r] = last ? 0.0 : op.e[r];
-    k.s[r] = op.nb_s[r] >= 0 ? op.s[r] : 0.0;
-    k.n[r] = op.nb_n[r] >= 0 ? op.n[r] : 0.0;
     k.nb_s[r] = op.nb_s[r] >= 0 ? op.nb_s[r] : r;
     k.nb_n[r] = op.nb_n[r] >= 0 ? op.nb_n[r] : r;
   }
   k.line_begin.push_back(nu);
+  k.pattern_ok = true;
   return true;
 }
 
@@ -55,12 +57,12 @@ void ForLineGroups(const LineKrylovScratch& k, F&& f) {
   }
 }
 
-/// y = op x. Absent neighbours have coefficient 0 (BuildLines), so the
-/// interior rows need no branches; x[r ∓ 1] across a line end is weighted 0.
+/// y = op x. Absent neighbours have coefficient 0 (the LineOperator2D
+/// contract) on a valid index (BuildLines), so the interior rows need no
+/// branches; x[r ∓ 1] across a line end is weighted 0.
 void Apply(const LineOperator2D& op, const LineKrylovScratch& k, const VectorXd& x, VectorXd& y) {
   const int nu = op.size;
-  const double* c = op.c;
-  const double *w = k.w.data(), *e = k.e.data(), *s = k.s.data(), *n = k.n.data();
+  const double *c = op.c, *w = op.w, *e = op.e, *s = op.s, *n = op.n;
   const int *S = k.nb_s.data(), *N = k.nb_n.data();
   const double* xv = x.data();
   double* yv = y.data();
@@ -83,7 +85,6 @@ void Apply(const LineOperator2D& op, const LineKrylovScratch& k, const VectorXd&
 bool FactorLines(const LineOperator2D& op, LineKrylovScratch& k) {
   if (!BuildLines(op, k)) return false;
   const int nu = op.size;
-  k.lower.resize(nu);
   k.inv.resize(nu);
   k.cp.resize(nu);
   bool ok = true;
@@ -91,25 +92,24 @@ bool FactorLines(const LineOperator2D& op, LineKrylovScratch& k) {
     for (int i = 0; i < L; ++i)
       for (int q = 0; q < K; ++q) {
         const int r = b0 + q * L + i;
-        const double lo = i > 0 ? k.w[r] : 0.0;
-        const double den = i > 0 ? op.c[r] - lo * k.cp[r - 1] : op.c[r];
+        const double den = i > 0 ? op.c[r] - op.w[r] * k.cp[r - 1] : op.c[r];
         if (den == 0.0 || !std::isfinite(den)) {
           ok = false;
           k.inv[r] = 0.0;  // keeps the recurrence finite; the solve is abandoned
         } else {
           k.inv[r] = 1.0 / den;
         }
-        k.lower[r] = lo;
-        k.cp[r] = k.e[r] * k.inv[r];
+        k.cp[r] = op.e[r] * k.inv[r];
       }
   });
   return ok;
 }
 
-/// z = P⁻¹ b, P the x-line block-diagonal part (forward elimination, then
-/// back substitution, each interleaved over the lines of a group).
-void Precondition(const LineKrylovScratch& k, const VectorXd& b, VectorXd& z) {
-  const double *lower = k.lower.data(), *inv = k.inv.data(), *cp = k.cp.data(), *bv = b.data();
+/// z = P⁻¹ b, P the x-line block-diagonal part (forward elimination with
+/// the sub-diagonal op.w, then back substitution, each interleaved over the
+/// lines of a group).
+void Precondition(const LineOperator2D& op, const LineKrylovScratch& k, const VectorXd& b, VectorXd& z) {
+  const double *lower = op.w, *inv = k.inv.data(), *cp = k.cp.data(), *bv = b.data();
   double* zv = z.data();
   ForLineGroups(k, [&](int b0, int L, int K) {
     for (int q = 0; q < K; ++q) zv[b0 + q * L] = bv[b0 + q * L] * inv[b0 + q * L];
@@ -172,7 +172,7 @@ bool SolveLineBicgstab(const LineOperator2D& op, const VectorXd& rhs, VectorXd& 
     if (rho_new == 0.0 || !std::isfinite(rho_new)) return false;  // breakdown
     const double beta = (rho_new / rho) * (alpha / omega);
     k.p = k.r + beta * (k.p - omega * k.v);
-    Precondition(k, k.p, k.y);
+    Precondition(op, k, k.p, k.y);
     Apply(op, k, k.y, k.v);
     alpha = rho_new / k.rhat.dot(k.v);
     k.sv = k.r - alpha * k.v;
@@ -180,7 +180,7 @@ bool SolveLineBicgstab(const LineOperator2D& op, const VectorXd& rhs, VectorXd& 
       x += alpha * k.y;
       return true;
     }
-    Precondition(k, k.sv, k.z);
+    Precondition(op, k, k.sv, k.z);
     Apply(op, k, k.z, k.t);
     const double tt = k.t.squaredNorm();
     if (tt == 0.0) return false;

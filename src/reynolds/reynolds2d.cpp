@@ -162,33 +162,34 @@ void SliceGuess(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds
 
 /// Writes the active-set Newton system (cavitated rows pinned to p_cav,
 /// their columns moved to the right side so that a symmetric J stays
-/// symmetric) into the fixed pattern.
-void FillStep(const Reynolds2DWorkspace& ws, double p_cav, Impl& s) {
+/// symmetric): the right side s.rhs and, with `values`, the matrix into the
+/// fixed pattern (the line BiCGSTAB builds its operator from the row values
+/// instead, SolveStepLineBicgstab, and needs the matrix only to fall back).
+void FillStep(const Reynolds2DWorkspace& ws, double p_cav, Impl& s, bool values = true) {
   double* v = s.matrix.valuePtr();
   const int nu = static_cast<int>(s.node_of.size());
   const auto& cav = ws.cavitated;
   for (int r = 0; r < nu; ++r) {
     const int node = s.node_of[r];
+    const int pos[4] = {s.pos_w[r], s.pos_e[r], s.pos_s[r], s.pos_n[r]};
     if (cav[node]) {
-      v[s.pos_c[r]] = 1.0;
-      for (int q : {s.pos_w[r], s.pos_e[r], s.pos_s[r], s.pos_n[r]})
-        if (q >= 0) v[q] = 0.0;
+      if (values) {
+        v[s.pos_c[r]] = 1.0;
+        for (int q : pos)
+          if (q >= 0) v[q] = 0.0;
+      }
       s.rhs[r] = p_cav - ws.p_Pa[node];
       continue;
     }
-    v[s.pos_c[r]] = s.j_c[r];
+    if (values) v[s.pos_c[r]] = s.j_c[r];
     double b = -s.residual[r];
     const int nb[4] = {node - 1, node + 1, s.node_s[r], s.node_n[r]};
-    const int pos[4] = {s.pos_w[r], s.pos_e[r], s.pos_s[r], s.pos_n[r]};
     const double jv[4] = {s.j_w[r], s.j_e[r], s.j_s[r], s.j_n[r]};
     for (int k = 0; k < 4; ++k) {
       if (pos[k] < 0) continue;  // Dirichlet neighbour: its δ is 0
-      if (cav[nb[k]]) {
-        v[pos[k]] = 0.0;
-        b -= jv[k] * (p_cav - ws.p_Pa[nb[k]]);
-      } else {
-        v[pos[k]] = jv[k];
-      }
+      const bool pinned = cav[nb[k]] != 0;
+      if (pinned) b -= jv[k] * (p_cav - ws.p_Pa[nb[k]]);
+      if (values) v[pos[k]] = pinned ? 0.0 : jv[k];
     }
     s.rhs[r] = b;
   }
@@ -207,6 +208,21 @@ void Factorise(bool symmetric, Impl& s) {
       throw SolverError("SolveReynolds2D: sparse LU factorisation failed: " + s.lu.lastErrorMessage());
     s.step = s.lu.solve(s.rhs);
   }
+}
+
+/// The active-set step (FillStep's system → s.step): the line BiCGSTAB when
+/// chosen (outer_tol as SolveStepLineBicgstab), else or when it does not
+/// converge the sparse direct solve. Returns the Krylov iterations.
+int SolveStep(const Reynolds2DOptions& opt, bool symmetric, double outer_tol, Reynolds2DWorkspace& ws, Impl& s) {
+  int krylov_iterations = 0;
+  const bool iterative = opt.linear_solver == LinearSolver2D::kLineBicgstab;
+  FillStep(ws, opt.cavitation_pressure_Pa, s, /*values=*/!iterative);
+  if (iterative && detail::SolveStepLineBicgstab(ws, s, opt.krylov_tolerance, opt.krylov_max_iterations,
+                                                 &krylov_iterations, outer_tol))
+    return krylov_iterations;
+  if (iterative) FillStep(ws, opt.cavitation_pressure_Pa, s);  // the matrix for the fallback
+  Factorise(symmetric, s);
+  return krylov_iterations;
 }
 
 /// Primal–dual active set / semismooth Newton on min(p − p_cav, F/A_ii)
@@ -269,16 +285,10 @@ Reynolds2DSummary SolveActiveSet(const Grid2D& g, const lubricant::Lubricant& oi
       return r;
     }
     if (it == limit) break;
-    FillStep(ws, p_cav, s);
-    int krylov_iterations = 0;
     // Inexact Newton: the step need only leave a residual well below the
     // stopping level (the next test is on the natural residual).
     const double outer_tol = detail::kOuterStopFraction * std::max(opt.tolerance, 1e-11) * scale;
-    const bool iterative = opt.linear_solver == LinearSolver2D::kLineBicgstab &&
-                           detail::SolveStepLineBicgstab(ws, s, opt.krylov_tolerance, opt.krylov_max_iterations,
-                                                         &krylov_iterations, outer_tol);
-    r.krylov_iterations += krylov_iterations;
-    if (!iterative) Factorise(!nonlinear, s);
+    r.krylov_iterations += SolveStep(opt, !nonlinear, outer_tol, ws, s);
     for (int q = 0; q < nu; ++q) ws.p_Pa[s.node_of[q]] += s.step[q];
   }
   return r;
@@ -382,7 +392,6 @@ double LoadSensitivity2D(const Grid2D& g, const Reynolds2DOptions& opt, const Re
   const double inv_dx = 1.0 / g.x.dx_m, cy = g.x.dx_m / (g.dy_m * g.dy_m);
   const double sq = in.dt_s > 0.0 ? g.x.dx_m / in.dt_s : 0.0;
   const double* p = ws.p_Pa.data();
-  FillStep(ws, opt.cavitation_pressure_Pa, s);  // the matrix of the final set
   for (int r = 0; r < nu; ++r) {
     const int node = s.node_of[r];
     if (ws.cavitated[node]) {
@@ -403,7 +412,14 @@ double LoadSensitivity2D(const Grid2D& g, const Reynolds2DOptions& opt, const Re
   const bool iterative = opt.linear_solver == LinearSolver2D::kLineBicgstab &&
                          detail::SolveStepLineBicgstab(ws, s, opt.krylov_tolerance, opt.krylov_max_iterations,
                                                        &krylov_iterations);
-  if (!iterative) Factorise(s.symmetric_jacobian, s);
+  if (!iterative) {
+    // The matrix of the final set for the direct solve (FillStep writes
+    // its own right side: keep this one).
+    const Eigen::VectorXd rhs = s.rhs;
+    FillStep(ws, opt.cavitation_pressure_Pa, s);
+    s.rhs = rhs;
+    Factorise(s.symmetric_jacobian, s);
+  }
   double dw = 0.0;
   for (int r = 0; r < nu; ++r)
     if (!ws.cavitated[s.node_of[r]]) dw += s.step[r];  // interior nodes: trapezoid weight 1
