@@ -109,6 +109,58 @@ void UpdateProperties2D(const lubricant::Lubricant& oil, const lubricant::Isothe
   }
 }
 
+namespace {
+
+/// The rows of column j's interior nodes (rows r0 …) after the face loop
+/// of Assemble2D; the Jacobian terms and the squeeze as template
+/// arguments, so that the loop over i has no branches.
+template <bool kJacobian, bool kSqueeze>
+void Rows2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspace& ws, int j, int r0, double inv_dx,
+            double cy, double squeeze_factor) {
+  auto& s = *ws.impl;
+  const int nx = g.nx();
+  const ColumnIndex col(g, j);
+  const double u = in.entrainment_m_s;
+  const double *h = in.h_node_m.data(), *rho = ws.rho_kg_m3.data(), *p = ws.p_Pa.data();
+  const double *dm = s.dm_dp.data(), *drho = s.drho_dp.data();
+  const double *kx = s.k_x.data() + col.fx, *hx = s.h_x.data() + col.fx, *cx = s.couette_x.data() + col.fx;
+  const double *ky = s.k_y.data(), *hy = s.h_y.data();
+  const double* rho_h_old = kSqueeze ? in.rho_h_old_kg_m2.data() : nullptr;
+  auto half_h3 = [](double hf) { return hf * hf * hf / 24.0; };
+  for (int i = 1; i + 1 < nx; ++i) {
+    const int r = r0 + i - 1, node = col.c + i, W = node - 1, E = node + 1, S = col.cs + i, N = col.cn + i;
+    const RowConductances k(kx, ky, i, node, S, inv_dx, cy);
+    const double kw = k.w, ke = k.e, ks = k.s, kn = k.n, diag = k.diag;
+    s.a_diag[r] = diag;
+    // Squeeze, implicit Euler as 1D: dx·dy ∂t(ρh) / dy = (dx/Δt)(ρh − (ρh)_old).
+    double source = cx[i] - cx[i - 1];
+    if (kSqueeze) source += squeeze_factor * (rho[node] * h[node] - rho_h_old[node]);
+    s.source[r] = source;
+    const double dpw = p[node] - p[W], dpe = p[node] - p[E], dps = p[node] - p[S], dpn = p[node] - p[N];
+    s.residual[r] = kw * dpw + ke * dpe + ks * dps + kn * dpn + source;
+    double jc = diag, jw = -kw, je = -ke, js_ = -ks, jn_ = -kn;
+    if (kJacobian) {
+      // ∂/∂p of k through ρ/η of both face nodes, ∂/∂p of C through ρ.
+      const double hw = hx[i - 1], he = hx[i];
+      const double gw = half_h3(hw) * dpw * inv_dx, ge = half_h3(he) * dpe * inv_dx;
+      const double gs = half_h3(hy[S]) * dps * cy, gn = half_h3(hy[node]) * dpn * cy;
+      jc += dm[node] * (gw + ge + gs + gn) + 0.5 * u * drho[node] * (he - hw);
+      jw += dm[W] * gw - 0.5 * u * drho[W] * hw;
+      je += dm[E] * ge + 0.5 * u * drho[E] * he;
+      js_ += dm[S] * gs;
+      jn_ += dm[N] * gn;
+      if (kSqueeze) jc += squeeze_factor * drho[node] * h[node];
+    }
+    s.j_c[r] = jc;
+    s.j_w[r] = jw;
+    s.j_e[r] = je;
+    s.j_s[r] = js_;
+    s.j_n[r] = jn_;
+  }
+}
+
+}  // namespace
+
 void Assemble2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspace& ws, bool jacobian) {
   auto& s = *ws.impl;
   const int nx = g.nx(), nphi = g.nphi();
@@ -134,49 +186,11 @@ void Assemble2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspace&
       s.k_y[a] = 0.5 * (m[a] + m[b]) * (hf * hf * hf / 12.0);
     }
   }
-  const double* p = ws.p_Pa.data();
-  const int nu = static_cast<int>(s.node_of.size());
   const bool squeeze = in.dt_s > 0.0;
-  const double squeeze_factor = squeeze ? dx / in.dt_s : 0.0;
-  for (int r = 0; r < nu; ++r) {
-    const int node = s.node_of[r], j = s.col_of[r];
-    const int W = node - 1, E = node + 1, S = s.node_s[r], N = s.node_n[r];
-    const int fw = node - j - 1, fe = fw + 1;  // x-faces i−½, i+½
-    const int fs = S, fn = node;                      // φ-faces j−½, j+½ (indexed by their lower node)
-    const double kw = s.k_x[fw] * inv_dx, ke = s.k_x[fe] * inv_dx;
-    const double ks = s.k_y[fs] * cy, kn = s.k_y[fn] * cy;
-    const double diag = kw + ke + ks + kn;
-    s.a_diag[r] = diag;
-    // Squeeze, implicit Euler as 1D: dx·dy ∂t(ρh) / dy = (dx/Δt)(ρh − (ρh)_old).
-    double source = s.couette_x[fe] - s.couette_x[fw];
-    if (squeeze) source += squeeze_factor * (rho[node] * h[node] - in.rho_h_old_kg_m2[node]);
-    s.source[r] = source;
-    s.residual[r] = kw * (p[node] - p[W]) + ke * (p[node] - p[E]) + ks * (p[node] - p[S]) +
-                    kn * (p[node] - p[N]) + source;
-    double jc = diag, jw = -kw, je = -ke, js_ = -ks, jn_ = -kn;
-    if (jacobian) {
-      // ∂/∂p of k through ρ/η of both face nodes, ∂/∂p of C through ρ.
-      const double* dm = s.dm_dp.data();
-      const double* drho = s.drho_dp.data();
-      auto half_h3 = [](double hf) { return hf * hf * hf / 24.0; };
-      const double gw = half_h3(s.h_x[fw]) * (p[node] - p[W]) * inv_dx;
-      const double ge = half_h3(s.h_x[fe]) * (p[node] - p[E]) * inv_dx;
-      const double gs = half_h3(s.h_y[fs]) * (p[node] - p[S]) * cy;
-      const double gn = half_h3(s.h_y[fn]) * (p[node] - p[N]) * cy;
-      const double hw = s.h_x[fw], he = s.h_x[fe];
-      jc += dm[node] * (gw + ge + gs + gn) + 0.5 * u * drho[node] * (he - hw);
-      jw += dm[W] * gw - 0.5 * u * drho[W] * hw;
-      je += dm[E] * ge + 0.5 * u * drho[E] * he;
-      js_ += dm[S] * gs;
-      jn_ += dm[N] * gn;
-      if (squeeze) jc += squeeze_factor * drho[node] * h[node];
-    }
-    s.j_c[r] = jc;
-    s.j_w[r] = jw;
-    s.j_e[r] = je;
-    s.j_s[r] = js_;
-    s.j_n[r] = jn_;
-  }
+  const auto kernel = jacobian ? (squeeze ? &Rows2D<true, true> : &Rows2D<true, false>)
+                               : (squeeze ? &Rows2D<false, true> : &Rows2D<false, false>);
+  const double sq = squeeze ? dx / in.dt_s : 0.0;
+  ForUnknownColumns(g, [&](int j, int r0) { kernel(g, in, ws, j, r0, inv_dx, cy, sq); });
 }
 
 }  // namespace ringsim::reynolds::detail

@@ -61,6 +61,40 @@ struct Reynolds2DWorkspace::Impl {
 
 namespace detail {
 
+/// f(j, r0) for every column j outside the gap, r0 the row of its first
+/// interior node (i = 1). The unknowns run column by column, x fastest
+/// (Prepare2D), so column j's interior nodes are rows r0 … r0 + nx − 3 and
+/// their φ-neighbours the same i of the columns j ∓ 1 (periodic): a row
+/// loop per column reads every node array contiguously.
+template <class F>
+void ForUnknownColumns(const Grid2D& g, F&& f) {
+  int r0 = 0;
+  for (int j = 0; j < g.nphi(); ++j) {
+    if (g.gap_column[j]) continue;
+    f(j, r0);
+    r0 += g.nx() - 2;
+  }
+}
+
+/// Column j's indices for a row loop over its interior nodes i = 1 … nx − 2
+/// (ForUnknownColumns): node (i, j) is c + i, its φ-neighbours (i, j ∓ 1)
+/// cs + i and cn + i (periodic), its x-faces i ∓ ½ fx + i − 1 and fx + i,
+/// its φ-faces j ∓ ½ indexed by their lower node, cs + i and c + i.
+struct ColumnIndex {
+  ColumnIndex(const Grid2D& g, int j)
+      : c(j * g.nx()), cs(((j + g.nphi() - 1) % g.nphi()) * g.nx()), cn(((j + 1) % g.nphi()) * g.nx()),
+        fx(j * (g.nx() - 1)) {}
+  int c, cs, cn, fx;
+};
+
+/// The row's conductances over dx (x-faces kx[i − 1], kx[i], kx offset by
+/// fx) and times dx/dy² (φ-faces ky[S], ky[node]), and their sum A_ii.
+struct RowConductances {
+  RowConductances(const double* kx, const double* ky, int i, int node, int S, double inv_dx, double cy)
+      : w(kx[i - 1] * inv_dx), e(kx[i] * inv_dx), s(ky[S] * cy), n(ky[node] * cy), diag(w + e + s + n) {}
+  double w, e, s, n, diag;
+};
+
 /// Seed Eq. 35: the gap pressure, the mean of the two edge pressures unless given.
 double GapPressure2D(const Grid2D& g, const Reynolds2DInput& in);
 

@@ -551,24 +551,33 @@ void FilmShiftColumn(const Grid2D& g, const Reynolds2DInput& in, const Reynolds2
                      Jfo2DWorkspace& jws) {
   const Impl2D& s = *ws.impl;
   ImplJfo& J = *jws.impl;
-  const int nu = static_cast<int>(s.node_of.size());
+  const int nx = g.nx();
   const double dx = g.x.dx_m, inv_dx = 1.0 / dx, cy = dx / (g.dy_m * g.dy_m);
   const double u = in.entrainment_m_s, sq = in.dt_s > 0.0 ? dx / in.dt_s : 0.0;
   const double* p = ws.p_Pa.data();
   const double* th = jws.theta.data();
-  for (int r = 0; r < nu; ++r) {
-    const int node = s.node_of[r];
-    const int S = s.node_s[r], N = s.node_n[r];
-    const int fw = node - s.col_of[r] - 1, fe = fw + 1;
-    auto dk = [](double k, double h) { return 3.0 * k / h; };
-    double d = dk(s.k_x[fw], s.h_x[fw]) * (p[node] - p[node - 1]) * inv_dx +
-               dk(s.k_x[fe], s.h_x[fe]) * (p[node] - p[node + 1]) * inv_dx +
-               dk(s.k_y[S], s.h_y[S]) * (p[node] - p[S]) * cy + dk(s.k_y[node], s.h_y[node]) * (p[node] - p[N]) * cy;
-    d += J.a_x[fe] / s.h_x[fe] * th[detail::UpwindNode(node, node + 1, u)] -
-         J.a_x[fw] / s.h_x[fw] * th[detail::UpwindNode(node - 1, node, u)];
-    if (sq > 0.0) d += sq * ws.rho_kg_m3[node] * th[node];
-    J.rhs[r] = -d;
-  }
+  // ∂k/∂h = 3k/h and ∂a/∂h = a/h once per face (each face is in two rows):
+  // the φ-faces into a node array first, the x-faces carried along a column.
+  auto dk = [](double k, double h) { return 3.0 * k / h; };
+  J.dk_y.resize(g.size());
+  for (int a = 0; a < g.size(); ++a) J.dk_y[a] = dk(s.k_y[a], s.h_y[a]);
+  const double* dky = J.dk_y.data();
+  detail::ForUnknownColumns(g, [&](int j, int r0) {
+    const detail::ColumnIndex col(g, j);
+    const int c = col.c, cs = col.cs, cn = col.cn, fx = col.fx;
+    double dk_w = dk(s.k_x[fx], s.h_x[fx]), a_w = J.a_x[fx] / s.h_x[fx];
+    for (int i = 1; i + 1 < nx; ++i) {
+      const int node = c + i, S = cs + i, f = fx + i;
+      const double dk_e = dk(s.k_x[f], s.h_x[f]), a_e = J.a_x[f] / s.h_x[f];
+      double d = dk_w * (p[node] - p[node - 1]) * inv_dx + dk_e * (p[node] - p[node + 1]) * inv_dx +
+                 dky[S] * (p[node] - p[S]) * cy + dky[node] * (p[node] - p[cn + i]) * cy;
+      d += a_e * th[detail::UpwindNode(node, node + 1, u)] - a_w * th[detail::UpwindNode(node - 1, node, u)];
+      if (sq > 0.0) d += sq * ws.rho_kg_m3[node] * th[node];
+      J.rhs[r0 + i - 1] = -d;
+      dk_w = dk_e;
+      a_w = a_e;
+    }
+  });
 }
 
 }  // namespace

@@ -43,6 +43,59 @@ void PrepareJfo2D(const Grid2D& g, const Reynolds2DWorkspace& ws, Jfo2DWorkspace
   J.matrix = s.matrix;  // the 5-point pattern: the mixed unknown only drops entries
 }
 
+namespace {
+
+/// The node fields one assembly reads (AssembleJfo2D).
+struct RowArrays {
+  const double *h, *rho, *dm, *drho, *p, *th, *rho_h_old;
+};
+
+/// The JFO rows of column j's interior nodes (rows r0 …), after the face
+/// loop: squeeze and the upwind direction as template arguments, so that
+/// the loop over i has no branches.
+template <bool kSqueeze, bool kForward>
+void JfoRows(const RowArrays& a, Reynolds2DWorkspace::Impl& s, Jfo2DWorkspace::Impl& J, const Grid2D& g, int j,
+             int r0, double u, double inv_dx, double cy, double sq) {
+  const int nx = g.nx();
+  const ColumnIndex col(g, j);
+  const int fx = col.fx;
+  const double *h = a.h, *rho = a.rho, *dm = a.dm, *drho = a.drho, *p = a.p, *th = a.th;
+  const double *kx = s.k_x.data() + fx, *hx = s.h_x.data() + fx, *ax = J.a_x.data() + fx;
+  const double* cx = s.couette_x.data() + fx;
+  const double *ky = s.k_y.data(), *hy = s.h_y.data();
+  auto half_h3 = [](double hf) { return hf * hf * hf / 24.0; };
+  for (int i = 1; i + 1 < nx; ++i) {
+    const int r = r0 + i - 1, node = col.c + i, W = node - 1, E = node + 1, S = col.cs + i, N = col.cn + i;
+    const RowConductances k(kx, ky, i, node, S, inv_dx, cy);
+    const double kw = k.w, ke = k.e, ks = k.s, kn = k.n, diag = k.diag;
+    J.a_diag[r] = diag;
+    const double tw = kForward ? th[W] : th[node], te = kForward ? th[node] : th[E];
+    const double dpw = p[node] - p[W], dpe = p[node] - p[E], dps = p[node] - p[S], dpn = p[node] - p[N];
+    double R = kw * dpw + ke * dpe + ks * dps + kn * dpn + cx[i] - cx[i - 1];
+    if (kSqueeze) R += sq * (rho[node] * th[node] * h[node] - a.rho_h_old[node]);
+    J.residual[r] = R;
+    // ∂R/∂p: conductances through ρ/η of both face nodes, Couette and
+    // squeeze through ρ (all zero for a constant-property oil).
+    const double hw = hx[i - 1], he = hx[i];
+    const double gw = half_h3(hw) * dpw * inv_dx, ge = half_h3(he) * dpe * inv_dx;
+    const double gs = half_h3(hy[S]) * dps * cy, gn = half_h3(hy[node]) * dpn * cy;
+    double jc = diag + dm[node] * (gw + ge + gs + gn) + 0.5 * u * drho[node] * (he * te - hw * tw);
+    if (kSqueeze) jc += sq * drho[node] * th[node] * h[node];
+    J.jp_c[r] = jc;
+    J.jp_w[r] = -kw + dm[W] * gw - 0.5 * u * drho[W] * hw * tw;
+    J.jp_e[r] = -ke + dm[E] * ge + 0.5 * u * drho[E] * he * te;
+    J.jp_s[r] = -ks + dm[S] * gs;
+    J.jp_n[r] = -kn + dm[N] * gn;
+    // ∂R/∂θ: the Couette flux of the face downstream of each upwind node.
+    const double own = kSqueeze ? sq * rho[node] * h[node] : 0.0;
+    J.jt_c[r] = (kForward ? ax[i] : -ax[i - 1]) + own;
+    J.jt_w[r] = kForward ? -ax[i - 1] : 0.0;
+    J.jt_e[r] = kForward ? 0.0 : ax[i];
+  }
+}
+
+}  // namespace
+
 void AssembleJfo2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws) {
   auto& s = *ws.impl;
   auto& J = *jws.impl;
@@ -74,52 +127,12 @@ void AssembleJfo2D(const Grid2D& g, const Reynolds2DInput& in, Reynolds2DWorkspa
       s.k_y[a] = 0.5 * (m[a] + m[b]) * (hf * hf * hf / 12.0);
     }
   }
-  const int nu = static_cast<int>(s.node_of.size());
-  const bool squeeze = in.dt_s > 0.0;
+  RowArrays rows{h, rho, dm, drho, p, th, in.dt_s > 0.0 ? in.rho_h_old_kg_m2.data() : nullptr};
+  const bool squeeze = in.dt_s > 0.0, forward = u >= 0.0;
+  const auto kernel = squeeze ? (forward ? &JfoRows<true, true> : &JfoRows<true, false>)
+                              : (forward ? &JfoRows<false, true> : &JfoRows<false, false>);
   const double sq = squeeze ? dx / in.dt_s : 0.0;
-  const bool forward = u >= 0.0;
-  auto half_h3 = [](double hf) { return hf * hf * hf / 24.0; };
-  for (int r = 0; r < nu; ++r) {
-    const int node = s.node_of[r], j = s.col_of[r];
-    const int W = node - 1, E = node + 1, S = s.node_s[r], N = s.node_n[r];
-    const int fw = node - j - 1, fe = fw + 1;
-    const double kw = s.k_x[fw] * inv_dx, ke = s.k_x[fe] * inv_dx;
-    const double ks = s.k_y[S] * cy, kn = s.k_y[node] * cy;
-    const double diag = kw + ke + ks + kn;
-    J.a_diag[r] = diag;
-    const double tw = th[UpwindNode(W, node, u)], te = th[UpwindNode(node, E, u)];
-    double R = kw * (p[node] - p[W]) + ke * (p[node] - p[E]) + ks * (p[node] - p[S]) + kn * (p[node] - p[N]) +
-               s.couette_x[fe] - s.couette_x[fw];
-    if (squeeze) R += sq * (rho[node] * th[node] * h[node] - in.rho_h_old_kg_m2[node]);
-    J.residual[r] = R;
-    // ∂R/∂p: conductances through ρ/η of both face nodes, Couette and
-    // squeeze through ρ (all zero for a constant-property oil).
-    const double gw = half_h3(s.h_x[fw]) * (p[node] - p[W]) * inv_dx;
-    const double ge = half_h3(s.h_x[fe]) * (p[node] - p[E]) * inv_dx;
-    const double gs = half_h3(s.h_y[S]) * (p[node] - p[S]) * cy;
-    const double gn = half_h3(s.h_y[node]) * (p[node] - p[N]) * cy;
-    const double hw = s.h_x[fw], he = s.h_x[fe];
-    double jc = diag + dm[node] * (gw + ge + gs + gn) + 0.5 * u * drho[node] * (he * te - hw * tw);
-    if (squeeze) jc += sq * drho[node] * th[node] * h[node];
-    J.jp_c[r] = jc;
-    J.jp_w[r] = -kw + dm[W] * gw - 0.5 * u * drho[W] * hw * tw;
-    J.jp_e[r] = -ke + dm[E] * ge + 0.5 * u * drho[E] * he * te;
-    J.jp_s[r] = -ks + dm[S] * gs;
-    J.jp_n[r] = -kn + dm[N] * gn;
-    // ∂R/∂θ: the Couette flux of the face downstream of each upwind node.
-    double tc = 0.0, tl = 0.0, tu = 0.0;
-    if (forward) {
-      tc += J.a_x[fe];
-      tl -= J.a_x[fw];
-    } else {
-      tu += J.a_x[fe];
-      tc -= J.a_x[fw];
-    }
-    if (squeeze) tc += sq * rho[node] * h[node];
-    J.jt_c[r] = tc;
-    J.jt_w[r] = tl;
-    J.jt_e[r] = tu;
-  }
+  ForUnknownColumns(g, [&](int j, int r0) { kernel(rows, s, J, g, j, r0, u, inv_dx, cy, sq); });
 }
 
 void LoadJfoStep(const Reynolds2DWorkspace& ws, Jfo2DWorkspace& jws, double p_cav, bool load_rhs) {

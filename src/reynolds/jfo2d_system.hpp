@@ -53,6 +53,7 @@ struct Jfo2DWorkspace::Impl {
   /// d(p or θ)/dh_m per unknown of the last Jfo2DLoadSensitivity.
   std::vector<double> dz_dh;
   bool dz_dh_valid = false;
+  std::vector<double> dk_y;  ///< FilmShiftColumn's 3 k/h of the φ-faces (scratch)
   /// SolveJfo2DWithLoad: the step at fixed h_m, and the state on entry
   /// (restored when the bordered iteration gives up).
   Eigen::VectorXd step0;

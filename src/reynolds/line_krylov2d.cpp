@@ -137,18 +137,23 @@ bool SolveLineBicgstab(const LineOperator2D& op, const VectorXd& rhs, VectorXd& 
     *iterations = 0;
     return false;  // the caller falls back to the direct solve
   }
-  x.setZero(nu);
+  // x = 0 and p = v = 0 are implied by the first iteration's assignments
+  // below (no fills of the three vectors per solve).
+  x.resize(nu);
   k.r = rhs;
   k.rhat = rhs;
-  k.p.setZero(nu);
-  k.v.setZero(nu);
+  k.p.resize(nu);
+  k.v.resize(nu);
   k.y.resize(nu);
   k.z.resize(nu);
   k.t.resize(nu);
   k.sv.resize(nu);
   const double bnorm = rhs.norm();
   *iterations = 0;
-  if (bnorm == 0.0) return true;
+  if (bnorm == 0.0) {
+    x.setZero();
+    return true;
+  }
   // A NaN anywhere is never good enough, so a breakdown is not accepted
   // as converged (std::isnan: quiet, no FP trap).
   auto good_enough = [&](const VectorXd& r) {
@@ -170,14 +175,18 @@ bool SolveLineBicgstab(const LineOperator2D& op, const VectorXd& rhs, VectorXd& 
     *iterations = it;
     const double rho_new = k.rhat.dot(k.r);
     if (rho_new == 0.0 || !std::isfinite(rho_new)) return false;  // breakdown
-    const double beta = (rho_new / rho) * (alpha / omega);
-    k.p = k.r + beta * (k.p - omega * k.v);
+    if (it == 1) {
+      k.p = k.r;
+    } else {
+      const double beta = (rho_new / rho) * (alpha / omega);
+      k.p = k.r + beta * (k.p - omega * k.v);
+    }
     Precondition(op, k, k.p, k.y);
     Apply(op, k, k.y, k.v);
     alpha = rho_new / k.rhat.dot(k.v);
     k.sv = k.r - alpha * k.v;
     if (good_enough(k.sv)) {
-      x += alpha * k.y;
+      if (it == 1) x = alpha * k.y; else x += alpha * k.y;
       return true;
     }
     Precondition(op, k, k.sv, k.z);
@@ -185,7 +194,7 @@ bool SolveLineBicgstab(const LineOperator2D& op, const VectorXd& rhs, VectorXd& 
     const double tt = k.t.squaredNorm();
     if (tt == 0.0) return false;
     omega = k.t.dot(k.sv) / tt;
-    x += alpha * k.y + omega * k.z;
+    if (it == 1) x = alpha * k.y + omega * k.z; else x += alpha * k.y + omega * k.z;
     k.r = k.sv - omega * k.t;
     rho = rho_new;
     if (good_enough(k.r)) return true;
