@@ -91,9 +91,14 @@ void UpdateProperties2D(const lubricant::Lubricant& oil, const lubricant::Isothe
     iso.Viscosity(0.0, &mu1_const, &dlneta_const);
     iso.Density(0.0, &rho_const, &drho_const);
   }
+  // Reuse: the same inputs give the same values. Within a solve, nodes
+  // whose p did not change; on the first call only what the cold start's
+  // 1D columns left for this solve (properties_preset, SliceGuess).
+  const bool reuse = !first || s.properties_preset;
+  s.properties_preset = false;
   for (int k = 0; k < n; ++k) {
     if (first) s.thinning[k] = thin ? oil.ShearThinned_Pa_s(1.0, rate / in.h_node_m[k]) : 1.0;
-    else if (ws.p_Pa[k] == s.p_properties[k]) continue;  // the same inputs: the same values
+    if (reuse && ws.p_Pa[k] == s.p_properties[k]) continue;
     s.p_properties[k] = ws.p_Pa[k];
     double mu1 = mu1_const, dlneta = dlneta_const, rho = rho_const, drho = drho_const;
     if (!constant) {

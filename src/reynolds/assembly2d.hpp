@@ -31,6 +31,10 @@ struct Reynolds2DWorkspace::Impl {
   /// a solve (same oil, temperature and thinning) a node whose p has not
   /// changed (cavitated, pinned, Dirichlet: half the nodes or more) keeps them.
   std::vector<double> p_properties;
+  /// The next first UpdateProperties2D may keep nodes whose p equals
+  /// p_properties: set by the cold start (reynolds2d.cpp SliceGuess), which
+  /// filled them for this solve's oil state and marked the rest stale.
+  bool properties_preset = false;
   // Face quantities: x-faces (i+½, j) at j·(nx−1)+i, φ-faces (i, j+½) at j·nx+i.
   std::vector<double> h_x, h_y, k_x, k_y, couette_x;
   // Per unknown: F(p) = A p − b, diag A_ii, and the Jacobian row values

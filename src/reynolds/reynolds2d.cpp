@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "assembly.hpp"
 #include "assembly2d.hpp"
@@ -146,6 +147,14 @@ void SliceGuess(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds
   in1.dt_s = in.dt_s;
   if (in.dt_s > 0.0) in1.rho_h_old_kg_m2 = s.slice_rho_h_old;
   s.slice.warm = false;
+  // The columns' converged 1D states hold ρ, η and their slopes at exactly
+  // the pressures copied below; the first property update of the 2D
+  // iteration takes them instead of evaluating the oil again
+  // (UpdateProperties2D, properties_preset). Only without shear thinning,
+  // whose factor the 2D film recomputes; every other node is marked stale.
+  const bool preset = !oil.spec().shear_thinning;
+  if (preset) std::fill(s.p_properties.begin(), s.p_properties.end(), std::numeric_limits<double>::quiet_NaN());
+  s.properties_preset = preset;
   for (int j = 0; j < g.nphi(); ++j) {
     if (g.gap_column[j]) continue;
     for (int i = 0; i < nx; ++i) s.slice_node[i] = in.h_node_m[g.Index(i, j)];
@@ -157,6 +166,19 @@ void SliceGuess(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds
     const auto r = SolveReynolds1D(g.x, oil, o, in1, s.slice);
     if (!r.converged) continue;
     for (int i = 1; i + 1 < nx; ++i) ws.p_Pa[g.Index(i, j)] = s.slice.p_Pa[i];
+    if (!preset) continue;
+    const Reynolds1DWorkspace& c = s.slice;
+    for (int i = 0; i < nx; ++i) {
+      const int k = g.Index(i, j);
+      if (ws.p_Pa[k] != c.p_Pa[i]) continue;  // an edge the 1D film did not share
+      const double eta = c.eta_Pa_s[i], rho = c.rho_kg_m3[i];
+      ws.eta_Pa_s[k] = eta;
+      ws.rho_kg_m3[k] = rho;
+      s.drho_dp[k] = c.drho_dp[i];
+      s.m[k] = rho / eta;  // as UpdateProperties2D, to the bit
+      s.dm_dp[k] = (c.drho_dp[i] - rho * c.dlneta_dp[i]) / eta;
+      s.p_properties[k] = ws.p_Pa[k];
+    }
   }
 }
 
