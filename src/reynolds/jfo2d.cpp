@@ -304,6 +304,8 @@ void SliceGuess(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds
   if (in.dt_s > 0.0) in1.film.rho_h_old_kg_m2 = J.slice_old;
   J.slice_jfo.warm = false;
   jws.slice_iterations = 0;
+  J.slice_gas.assign(g.size(), 0);
+  J.slice_blown = false;
   for (int j = 0; j < g.nphi(); ++j) {
     if (g.gap_column[j]) continue;
     const int base = g.Index(0, j);
@@ -322,9 +324,28 @@ void SliceGuess(const Grid2D& g, const lubricant::Lubricant& oil, const Reynolds
       ws.p_Pa[base + i] = J.slice.p_Pa[i];
       jws.theta[base + i] = J.slice_jfo.theta[i];
       jws.full[base + i] = J.slice_jfo.full[i];
+      J.slice_gas[base + i] = r.converged && J.slice_jfo.blown_through ? J.slice_jfo.inlet_gas[i] : 0;
     }
+    J.slice_blown |= r.converged && J.slice_jfo.blown_through;  // GasOfTheColdStart
     if (!r.converged) J.slice_jfo.warm = false;  // do not carry a failed start to the next column
   }
+}
+
+/// The inlet gas a cold start begins with: that of the columns whose 1D
+/// solution (SliceGuess) is blown through, with the blow-through itself.
+/// The cold start's p, θ and set are those columns' solutions, which hold
+/// only with their gas pins (the trailing cavity at p_in, its exit face
+/// closed); regrown from the edge instead, the gas stopped at the first full
+/// node, the cavity behind it fell to p_cav, and the short film between the
+/// two drained while the cavity refilled: the set cycled near firing TDC in
+/// the most starved columns (seed 1, problem 201; seed 2, 75, 97, 134, 228,
+/// 288 got further). A column that is not blown through starts at the edge,
+/// as before (UpdatePinnedPressures grows the gas from there).
+void GasOfTheColdStart(Jfo2DWorkspace& jws) {
+  ImplJfo& J = *jws.impl;
+  if (J.slice_gas.size() != jws.inlet_gas.size()) return;
+  jws.inlet_gas = J.slice_gas;
+  J.blown_through = J.slice_blown;
 }
 
 double PressureScale(const Reynolds2DInput& in, const EdgePressures& e, double p_cav,
@@ -399,14 +420,16 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
   if (in.entrainment_m_s != 0.0) J.u_m_s = in.entrainment_m_s;
   if (!jws.warm || !ws.warm || reversed) cold_start();
   // The inlet gas is carried by a warm start like θ (jfo1d.cpp); after a
-  // cold start, a flooded solve or a flow reversal it starts at the edge.
-  // Flooded, the flags are not read; the next starved solve starts afresh.
+  // cold start (a flow reversal is one) it is that of the columns' 1D
+  // solutions (GasOfTheColdStart), after a flooded solve it starts at the
+  // edge. Flooded, the flags are not read; the next starved solve starts afresh.
   if (input.inlet_film_fraction.empty()) jws.forget_inlet_gas = true;
   else if (!jws.warm || !ws.warm || reversed || jws.forget_inlet_gas) {
     std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
     jws.forget_inlet_gas = false;
     J.blown_through = false;
     std::fill(J.closed_x.begin(), J.closed_x.end(), 0);
+    if (!jws.warm || !ws.warm || reversed) GasOfTheColdStart(jws);
   }
   if (input.inlet_film_fraction.empty()) {
     J.blown_through = false;
@@ -440,6 +463,7 @@ Reynolds2DSummary SolveJfo2D(const Grid2D& g, const lubricant::Lubricant& oil, c
       std::fill(jws.inlet_gas.begin(), jws.inlet_gas.end(), 0);
       J.blown_through = false;
       std::fill(J.closed_x.begin(), J.closed_x.end(), 0);
+      if (!input.inlet_film_fraction.empty()) GasOfTheColdStart(jws);
       SetEdgeFilmFractions(g, input, jws);
       ++jws.restarts;
       refresh = true;

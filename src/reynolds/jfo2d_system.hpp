@@ -62,6 +62,10 @@ struct Jfo2DWorkspace::Impl {
   Reynolds1DWorkspace slice;
   Jfo1DWorkspace slice_jfo;
   std::vector<double> slice_node, slice_face, slice_old;
+  /// The inlet-gas flags of the columns whose 1D solution is blown through
+  /// (0 elsewhere), and whether any is (jfo2d.cpp GasOfTheColdStart).
+  std::vector<char> slice_gas;
+  bool slice_blown = false;
 };
 
 namespace detail {

@@ -173,6 +173,18 @@ TEST(RobustnessFindings, StarvedInletPocketIn2DExpandsToTheLiquidAroundIt) {
   ExpectJfoCycleSettles(p, SimulateCycle(p));
 }
 
+// The column-wise 1D cold start is blown through in the most starved
+// columns near firing TDC (seed 1, problem 201, 356°): the 2D solve used to
+// drop the inlet-gas flags of that start and grow the gas again from the
+// edge, so its first iterate was the 1D pressures under pins that did not
+// match them, and the set cycled at a short film between the gas and the
+// trailing cavity. The start now carries the columns' gas and blow-through.
+TEST(RobustnessFindings, StarvedColdStartKeepsTheColumnsBlowThroughIn2D) {
+  const Problem p = io::LoadProblem(kData + "starved_blown_through_slices_2d.toml");
+  ASSERT_EQ(p.film.dimension, FilmDimension::k2D);
+  ExpectJfoCycleSettles(p, SimulateCycle(p));
+}
+
 // A cold start's Swift–Stieber guess that overflows (seed 2, problem 133,
 // 405°): JFO took it for a diverged solve at its first iteration, the radial
 // balance read "film too thin" at every h_m below the root and found none.
