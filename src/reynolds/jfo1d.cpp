@@ -202,7 +202,7 @@ void LoadStep(int n, double p_cav, const Reynolds1DWorkspace& ws, Jfo1DWorkspace
 /// same excess of oil), so the switching has a fixed point. jws.inlet_gas
 /// carries the flags through the iterations (and warm starts); a node
 /// leaves the gas when it fills.
-void UpdatePinnedPressures(int n, double u, bool starved, double p_in, double p_cav,
+void UpdatePinnedPressures(int n, double u, bool starved, double p_in, double p_cav, const double* p, bool fallback,
                            Jfo1DWorkspace& jws) {
   std::fill(jws.p_pin.begin(), jws.p_pin.end(), p_cav);
   jws.closed_face = -1;
@@ -239,6 +239,26 @@ void UpdatePinnedPressures(int n, double u, bool starved, double p_in, double p_
   // sides, consistent as a trapped pocket's (θ > 1 as gas ⟺ p > p_in as
   // liquid), instead of a bridge that drains into a cavity at p_cav.
   const int last = dir > 0 ? n - 2 : 1;
+  // An unsealed film (fallback, past kSingleSwitchAfter iterations): when
+  // no full node between the edge gas and the downstream edge holds the gas
+  // pressure p_in, no meniscus in that film is consistent (the one beside
+  // the gas drains, the gas moves on), yet the gas never reaches the
+  // downstream edge: the edge, at its own pressure, keeps the last nodes
+  // full. Seen at firing TDC in the most starved columns of a 2D cold start
+  // (seed 2, problems 134, 228: 62 bar of gas over a film venting to 10 bar).
+  // The film is then blown through, the state the gas would reach by
+  // draining it: every node is gas, the channel above.
+  if (!jws.blown_through && fallback && p_in > p_cav && jws.inlet_gas[first]) {
+    int m = first;
+    while (m != end && jws.inlet_gas[m]) m += dir;
+    double p_hold = -INFINITY;
+    for (int i = m; i != end; i += dir)
+      if (jws.full[i]) p_hold = std::max(p_hold, p[i]);
+    if (p_hold < p_in) {
+      for (int i = first; i != end; i += dir) jws.inlet_gas[i] = 1, jws.full[i] = 0;
+      jws.blown_through = true;
+    }
+  }
   if (!jws.blown_through && jws.inlet_gas[last]) {
     bool through = true;
     for (int i = first; i != end; i += dir) through = through && jws.inlet_gas[i];
@@ -249,9 +269,40 @@ void UpdatePinnedPressures(int n, double u, bool starved, double p_in, double p_
   } else {
     for (int i = last; i != first - dir && jws.inlet_gas[i]; i -= dir) jws.inlet_gas[i] = 0;
   }
-  for (int i = 1; i + 1 < n; ++i) {
-    const bool beside_gas = jws.inlet_gas[i - 1] || jws.inlet_gas[i + 1];
-    if (jws.inlet_gas[i] || (jws.full[i] && (beside_gas || i == first))) jws.p_pin[i] = p_in;
+  // Pins of the gas runs, in the flow direction: the edge gas (the run from
+  // `first`), a pocket behind a one-node bridge and the channel of a blown-
+  // through gap at p_in; in the fallback (past kSingleSwitchAfter
+  // iterations) any other pocket at the lowest pressure of the liquid beside
+  // it, clamped to [p_cav, p_in]: the 2D rule (GasPressures in jfo2d.cpp).
+  // The flags live for one crank step, so the gas mass a pocket trapped is
+  // not known and every pressure in that range is that of some mass; pinned
+  // at p_in, a pocket in liquid below p_in walked downstream one node per
+  // iteration (the liquid beside it drained and joined it, the node upstream
+  // filled). The liquid beside a run is pinned at the run's pressure, the
+  // first node of a starved film at p_in.
+  auto interior = [&](int k) { return k >= 1 && k + 1 < n; };
+  if (jws.full[first]) jws.p_pin[first] = p_in;
+  int edge_end = -1;  // last node of the edge gas
+  for (int i = first; i != end;) {
+    if (!jws.inlet_gas[i]) {
+      i += dir;
+      continue;
+    }
+    const int a = i;
+    while (i != end && jws.inlet_gas[i]) i += dir;
+    const int up = a - dir, down = i;
+    if (a == first) edge_end = i - dir;
+    double pg = p_in;
+    const bool bridged = edge_end >= 0 && up - dir == edge_end;
+    if (fallback && a != first && !bridged && !jws.blown_through) {
+      double lo = INFINITY;
+      if (interior(up) && jws.full[up]) lo = std::min(lo, p[up]);
+      if (interior(down) && jws.full[down]) lo = std::min(lo, p[down]);
+      if (lo < INFINITY) pg = std::clamp(lo, p_cav, p_in);
+    }
+    for (int k = a; k != i; k += dir) jws.p_pin[k] = pg;
+    if (interior(up) && jws.full[up]) jws.p_pin[up] = std::max(jws.p_pin[up], pg);
+    if (interior(down) && jws.full[down]) jws.p_pin[down] = std::max(jws.p_pin[down], pg);
   }
 }
 
@@ -382,7 +433,7 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
     if (refresh || nonlinear) detail::UpdateProperties(iso, ws);
     refresh = false;
     AssembleJfo(g, in, ws, jws);
-    UpdatePinnedPressures(n, u, starved, p_in, p_cav, jws);
+    UpdatePinnedPressures(n, u, starved, p_in, p_cav, ws.p_Pa.data(), it >= kSingleSwitchAfter, jws);
     const double scale = PressureScale(in, p_cav, ws.p_Pa);
     // Natural residuals: mass balance in pressure units on full nodes and in
     // θ on cavitated ones; complementarity violations switch nodes (all at
@@ -440,7 +491,7 @@ Reynolds1DSummary SolveJfo1D(const Grid1D& g, const lubricant::Lubricant& oil,
       break;
     }
     // Newton step on the current set (with its pinned pressures).
-    UpdatePinnedPressures(n, u, starved, p_in, p_cav, jws);
+    UpdatePinnedPressures(n, u, starved, p_in, p_cav, ws.p_Pa.data(), it >= kSingleSwitchAfter, jws);
     LoadStep(n, p_cav, ws, jws, jws.residual);
     detail::SolveTridiagonal(jws.t_lower, jws.t_diag, jws.t_upper, jws.t_rhs, 1, n - 2, jws.dz);
     for (int i = 1; i + 1 < n; ++i) {
@@ -633,7 +684,7 @@ FilmLoadResult SolveJfo1DWithLoad(const Grid1D& g, const lubricant::Lubricant& o
   ws.p_Pa[n - 1] = p_last;
   jws.full[0] = jws.full[n - 1] = 1;
   SetEdgeFilmFractions(n, u, 1.0, jws);
-  UpdatePinnedPressures(n, u, /*starved=*/false, p_first, p_cav, jws);  // flooded: all at p_cav
+  UpdatePinnedPressures(n, u, /*starved=*/false, p_first, p_cav, ws.p_Pa.data(), false, jws);  // flooded: all at p_cav
   const lubricant::IsothermalOil iso = oil.AtTemperature(in.temperature_K);
   detail::UpdateThinning(oil, in, ws);  // factor 1 (no shear thinning): independent of h
   detail::BeginProperties(oil, iso, ws);

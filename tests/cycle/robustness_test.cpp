@@ -185,6 +185,18 @@ TEST(RobustnessFindings, StarvedColdStartKeepsTheColumnsBlowThroughIn2D) {
   ExpectJfoCycleSettles(p, SimulateCycle(p));
 }
 
+// A starved film that cannot seal the gas at firing TDC (seed 2, problem
+// 228, 348°): in the most starved columns no full node downstream of the
+// inlet gas held its pressure, yet the trailing edge kept the last nodes
+// full, so the 1D cold start of those columns never reached blow-through and
+// the 2D solve from it cycled. The 1D fallback now blows such a film through
+// (and lets trapped pockets expand, as in 2D).
+TEST(RobustnessFindings, StarvedFilmThatCannotSealIsBlownThroughIn2D) {
+  const Problem p = io::LoadProblem(kData + "starved_unsealed_film_2d.toml");
+  ASSERT_EQ(p.film.dimension, FilmDimension::k2D);
+  ExpectJfoCycleSettles(p, SimulateCycle(p));
+}
+
 // A cold start's Swift–Stieber guess that overflows (seed 2, problem 133,
 // 405°): JFO took it for a diverged solve at its first iteration, the radial
 // balance read "film too thin" at every h_m below the root and found none.
