@@ -144,6 +144,14 @@ FilmSolve SolveLoadsGuarded(const ConjunctionModel& model, const ConjunctionCond
 /// Greenwood–Tripp's sparse-contact picture has nothing left to describe.
 constexpr double kMostNegativeLambda = -3.0;
 
+/// The balance's bracket between a diverged film (lo) and a converged one
+/// that carries too little (hi) counts as the rheology's limit once it is
+/// this narrow (relative): the film solver's divergence is decided by its
+/// iterates, so the limit is only sharp to about this much.
+constexpr double kRheologyLimitWidth = 1e-3;
+/// reynolds/assembly.hpp detail::kDivergedPressure_Pa, for the message.
+constexpr double kDivergedFilmPressure_Pa = 1e10;
+
 /// The fallback of SolveRadialBalance when the load exceeds what film and
 /// asperities carry at the smallest film allowed, h_floor: the film stays at h_floor and the asperities' mean planes come closer by
 /// δ, so they carry W_a(h_floor − δ) (Greenwood–Tripp at λ < 0; docs/theory.md,
@@ -228,6 +236,10 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
   double h_ok = 0.0;  // the last h_m whose film solve converged (0: none yet)
   double residual_ok = 0.0;  // its load residual (< 0: the film carries too little)
   double last_residual = 0.0;  // relative load residual of the last converged solve (0: none yet)
+  // The bracket's ends by what set them: lo by a film whose pressure
+  // diverged (kNonFinite), hi by a converged film that carries too little.
+  bool lo_diverged = false;
+  double h_thin_ok = 0.0, film_thin_ok = 0.0, asperity_thin_ok = 0.0;  // hi's converged solve
   for (int it = 1; it <= opt.max_balance_iterations; ++it) {
     std::string error;
     const FilmSolve solved = SolveLoadsGuarded(model, c, h, ws, s, &error);
@@ -238,6 +250,7 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
       // the film is too thin for the rheology (exp(αp) overflows long before
       // the load balances). Treat it as "too thin", move up the bracket.
       lo = h;
+      lo_diverged = true;
       s.relative_residual = INFINITY;
       if (hi / lo < 1.0 + 1e-14) break;
       h = std::sqrt(lo * hi);
@@ -277,7 +290,15 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
       s.converged = true;
       return s;
     }
-    if (residual > 0.0) lo = h; else hi = h;
+    if (residual > 0.0) {
+      lo = h;
+      lo_diverged = false;
+    } else {
+      hi = h;
+      h_thin_ok = h;
+      film_thin_ok = s.loads.film_N_per_m;
+      asperity_thin_ok = s.loads.asperity_N_per_m;
+    }
     // Newton step in ln h (the load varies like a power of h), limited to a
     // factor of 4 per iteration; outside the bracket, bisect geometrically.
     double next = std::sqrt(lo * hi);
@@ -306,7 +327,31 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
     if (SolveWithInterference(model, c, applied_N_per_m, opt.min_film_m, ws, s)) return s;
     s.iterations = std::max(s.iterations, iterations);
   }
+  // The load exceeds what film and asperities carry at the thinnest film
+  // whose pressures stay finite: below h_thin_ok the piezoviscous pressure
+  // runs away (the film solver's divergence guard, p > 10 GPa) while the
+  // load there stays finite and short of the applied one (the 2D elastic
+  // ring at firing TDC on 200 × 180 nodes, docs/theory.md "Mean-plane
+  // interference"). The film stays at that thinnest film and the
+  // asperities' mean planes interfere, as at the floor.
+  const bool at_rheology_limit = !at_floor && lo_diverged && h_thin_ok > 0.0 && hi == h_thin_ok &&
+                                 hi / lo <= 1.0 + kRheologyLimitWidth;
+  std::ostringstream limit;
+  if (at_rheology_limit) {
+    const int iterations = s.iterations;
+    const std::string before = s.message;
+    if (SolveWithInterference(model, c, applied_N_per_m, h_thin_ok, ws, s)) return s;
+    s.iterations = std::max(s.iterations, iterations);
+    limit << s.message << "the film pressure diverges (piezoviscous run-away, peak above "
+          << kDivergedFilmPressure_Pa << " Pa) at h_m below " << h_thin_ok << " m, where film ("
+          << film_thin_ok << " N/m) and asperities (" << asperity_thin_ok << " N/m) carry less than the applied "
+          << applied_N_per_m << " N/m, and the mean-plane interference there did not balance it; ";
+    s.message = before;
+    s.h_min_m = h_thin_ok;
+    s.relative_residual = std::abs(film_thin_ok + asperity_thin_ok - applied_N_per_m) / applied_N_per_m;
+  }
   std::ostringstream os;
+  os << limit.str();
   if (s.h_min_m <= opt.min_film_m * (1.0 + 1e-6) || at_floor)
     os << s.message << "the applied load " << applied_N_per_m << " N/m exceeds the film and asperity load at the "
        << "smallest film allowed (solver min film " << opt.min_film_m
