@@ -38,6 +38,18 @@ void BM_Cycle2DSwiftStieber(benchmark::State& state) {
 // elements, relaxation ½) with the step, film grid and in-plane modes of the
 // Args {nodes, phi_nodes, modes} (elements at least 4 per mode);
 // coupling_iterations_per_step beside the time.
+// On 180 columns (2° each, about the face width) the ring's first column
+// beside the gap is resolved, and with 12 or 20 in-plane modes the truncated
+// ring is too stiff at its free ends to relieve it: that column carries
+// twice the mean load (9.0 against 4.4 kN/m at 359°, 1° steps), and below
+// h_m ≈ 19 nm its piezoviscous pressure runs away (above 10 GPa) with the
+// film load still short of the gas load: /200/180/12 stopped at 357° and /200/180/20 at
+// 361° with "radial balance not converged"; now the balance falls back to
+// mean-plane interference there, which loads that column with 92 kN/m, and
+// the coupling stops (1° steps: at 360°) with "the film pressure diverges
+// (piezoviscous run-away ...)" (docs/theory.md, "Elastic ring in the
+// cycle", ring ends on a fine film grid).
+// /200/180/32 (128 elements) bends the ends enough and is the target's case.
 void BM_CycleElastic2D(benchmark::State& state) {
   ringsim::cycle::Problem p = ringsim::io::LoadProblem(RINGSIM_PROBLEMS_DIR "/bore_distortion_2d_elastic.toml");
   p.cycle.crank_step_deg = 0.5;
@@ -60,6 +72,7 @@ BENCHMARK(BM_CycleElastic2D)
     ->Args({100, 90, 20})
     ->Args({200, 180, 12})
     ->Args({200, 180, 20})
+    ->Args({200, 180, 32})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
