@@ -43,13 +43,15 @@ void BM_Cycle2DSwiftStieber(benchmark::State& state) {
 // ring is too stiff at its free ends to relieve it: that column carries
 // twice the mean load (9.0 against 4.4 kN/m at 359°, 1° steps), and below
 // h_m ≈ 19 nm its piezoviscous pressure runs away (above 10 GPa) with the
-// film load still short of the gas load: /200/180/12 stopped at 357° and /200/180/20 at
-// 361° with "radial balance not converged"; now the balance falls back to
-// mean-plane interference there, which loads that column with 92 kN/m, and
-// the coupling stops (1° steps: at 360°) with "the film pressure diverges
-// (piezoviscous run-away ...)" (docs/theory.md, "Elastic ring in the
-// cycle", ring ends on a fine film grid).
-// /200/180/32 (128 elements) bends the ends enough and is the target's case.
+// film load still short of the gas load: /200/180/12 stopped at 357° and
+// /200/180/20 at 361° with "radial balance not converged". The balance now
+// holds the film at that limit with mean-plane interference, and at 0.5°
+// the coupling gets from there to a state with finite pressures:
+// /200/180/20 runs (FMEP 2389.7 Pa, h_m 16.5 nm, peak 482 MPa at 362°;
+// at 1° steps it still stops at 360°, "the film pressure diverges").
+// /200/180/32 (128 elements) bends the ends enough to stay well off it
+// (h_m 23.4 nm, peak 153 MPa; docs/theory.md, "Elastic ring in the cycle",
+// ring ends on a fine film grid).
 void BM_CycleElastic2D(benchmark::State& state) {
   ringsim::cycle::Problem p = ringsim::io::LoadProblem(RINGSIM_PROBLEMS_DIR "/bore_distortion_2d_elastic.toml");
   p.cycle.crank_step_deg = 0.5;
