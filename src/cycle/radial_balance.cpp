@@ -11,6 +11,7 @@
 #include "conjunction2d.hpp"
 #include "reynolds_input.hpp"
 #include "ringsim/reynolds/film_balance.hpp"
+#include "ringsim/reynolds/options.hpp"
 
 namespace ringsim::cycle {
 namespace {
@@ -149,8 +150,6 @@ constexpr double kMostNegativeLambda = -3.0;
 /// this narrow (relative): the film solver's divergence is decided by its
 /// iterates, so the limit is only sharp to about this much.
 constexpr double kRheologyLimitWidth = 1e-3;
-/// reynolds/assembly.hpp detail::kDivergedPressure_Pa, for the message.
-constexpr double kDivergedFilmPressure_Pa = 1e10;
 
 /// The fallback of SolveRadialBalance when the load exceeds what film and
 /// asperities carry at the smallest film allowed, h_floor: the film stays at h_floor and the asperities' mean planes come closer by
@@ -343,7 +342,7 @@ BalanceSummary SolveRadialBalance(const ConjunctionModel& model, const Conjuncti
     if (SolveWithInterference(model, c, applied_N_per_m, h_thin_ok, ws, s)) return s;
     s.iterations = std::max(s.iterations, iterations);
     limit << s.message << "the film pressure diverges (piezoviscous run-away, peak above "
-          << kDivergedFilmPressure_Pa << " Pa) at h_m below " << h_thin_ok << " m, where film ("
+          << reynolds::kDivergedPressure_Pa << " Pa) at h_m below " << h_thin_ok << " m, where film ("
           << film_thin_ok << " N/m) and asperities (" << asperity_thin_ok << " N/m) carry less than the applied "
           << applied_N_per_m << " N/m, and the mean-plane interference there did not balance it; ";
     s.message = before;

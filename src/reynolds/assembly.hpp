@@ -5,15 +5,12 @@
 #include <cmath>
 
 #include "ringsim/lubricant/lubricant.hpp"
+#include "ringsim/reynolds/options.hpp"
 #include "ringsim/reynolds/reynolds1d.hpp"
 
 namespace ringsim::reynolds::detail {
 
-/// Divergence bound of the 1D Newton iterations (issue 9): a film pressure
-/// above 10 GPa is ten times the highest elastohydrodynamic pressures, and
-/// a few times below where the piezoviscous laws overflow (exp(αp) at
-/// α = 20/GPa overflows near 35 GPa); an iterate past it is diverging [Pa].
-inline constexpr double kDivergedPressure_Pa = 1e10;
+using reynolds::kDivergedPressure_Pa;  // options.hpp: the film solvers' divergence bound
 
 /// Largest |p| [Pa]; ∞ when a NaN is present (quiet comparisons: no FP
 /// trap); what the 2D solvers test against kDivergedPressure_Pa.

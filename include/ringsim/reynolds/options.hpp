@@ -4,6 +4,13 @@
 
 namespace ringsim::reynolds {
 
+/// Divergence bound of every film solver's Newton iteration (issue 9): a
+/// film pressure above 10 GPa is ten times the highest elastohydrodynamic
+/// pressures, and a few times below where the piezoviscous laws overflow
+/// (exp(αp) at α = 20/GPa overflows near 35 GPa); an iterate past it is
+/// diverging, and the solve reports it as such [Pa].
+inline constexpr double kDivergedPressure_Pa = 1e10;
+
 /// Cavitation condition. Swift–Stieber (Reynolds) is solved as a linear
 /// complementarity problem p ≥ p_cav, A p − b ≥ 0, (p − p_cav)(A p − b) = 0.
 /// kJfo: mass-conserving Jakobsson–Floberg–Olsson cavitation in the p–θ
