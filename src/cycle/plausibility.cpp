@@ -138,7 +138,8 @@ std::vector<std::string> PlausibilityWarnings(const Problem& problem, const Cycl
   }
   {
     // Mean-plane interference (radial_balance.hpp): the load exceeded what
-    // film and asperities carry at the smallest film allowed.
+    // film and asperities carry at the smallest film allowed, or at the
+    // thinnest film whose piezoviscous pressure stays finite.
     int steps = 0;
     double deepest = 0.0, deepest_deg = 0.0, lambda = 0.0;
     for (const CrankStepResult& r : result.steps)
@@ -150,7 +151,8 @@ std::vector<std::string> PlausibilityWarnings(const Problem& problem, const Cycl
     if (steps > 0) {
       std::ostringstream os;
       os << "ring overload: at " << steps << " crank step(s) the load exceeded what the film and the "
-         << "asperities carry at the smallest film allowed, and the asperities' mean planes interfere "
+         << "asperities carry at the smallest film allowed (or the thinnest one whose pressure stays finite), "
+         << "and the asperities' mean planes interfere "
          << "(deepest " << Number(deepest * 1e6) << " um, lambda " << Number(lambda) << ", at crank angle "
          << Number(deepest_deg) << " deg): scuffing risk; Greenwood-Tripp is stretched there";
       out.push_back(os.str());

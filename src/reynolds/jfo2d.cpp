@@ -212,8 +212,12 @@ void UpdatePinnedPressures(const Grid2D& g, const Jfo2DInput& in, const EdgePres
     for (int j = 0; j < nphi; ++j) {
       if (g.gap_column[j]) continue;
       const int js = (j + nphi - 1) % nphi, jn = (j + 1) % nphi;
-      for (int i = 1; i + 1 < nx; ++i) grew |= join(i, j, i - 1, j) | join(i, j, i, js) | join(i, j, i, jn);
-      for (int i = nx - 2; i >= 1; --i) grew |= join(i, j, i + 1, j);
+      for (int i = 1; i + 1 < nx; ++i) {
+        // Every join runs (no short circuit): each can mark its own node.
+        const bool west = join(i, j, i - 1, j), south = join(i, j, i, js), north = join(i, j, i, jn);
+        grew = grew || west || south || north;
+      }
+      for (int i = nx - 2; i >= 1; --i) grew = join(i, j, i + 1, j) || grew;
     }
   }
   // Gas that reaches the downstream edge is no inlet gas held by a meniscus
