@@ -184,6 +184,7 @@ std::string ToToml(const cycle::Problem& p, const std::string& relative_to) {
   w.Int("max_coupling_iterations", st.max_coupling_iterations);
   w.Si("coupling_relaxation", st.coupling_relaxation, kSame);
   w.Si("twist_tolerance_urad", st.twist_tolerance_rad, kMicro);
+  w.Bool("static_correction", st.static_correction);
 
   w.Section("liner");
   w.Si("temperature_tdc_C", p.liner.temperature_tdc_K, kCelsius);

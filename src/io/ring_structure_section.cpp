@@ -10,7 +10,7 @@ void ReadRingStructure(const Section& ring, ring::RingStructureSpec* spec) {
   const Section s = ring.Sub("structure");
   s.CheckKeys({"elements", "in_plane_modes", "out_of_plane_modes", "damping_ratio", "integrator",
                "coupling_tolerance_nm", "max_coupling_iterations", "coupling_relaxation",
-               "twist_tolerance_urad"});
+               "twist_tolerance_urad", "static_correction"});
   s.ReadInt("elements", 12, &spec->elements);
   s.ReadInt("in_plane_modes", 0, &spec->in_plane_modes);
   s.ReadInt("out_of_plane_modes", 0, &spec->out_of_plane_modes);
@@ -20,6 +20,7 @@ void ReadRingStructure(const Section& ring, ring::RingStructureSpec* spec) {
   s.ReadInt("max_coupling_iterations", 1, 10000, &spec->max_coupling_iterations);
   s.ReadSi("coupling_relaxation", kSame, Range{0.0, 1.0, true, false}, &spec->coupling_relaxation);
   s.ReadSi("twist_tolerance_urad", kMicro, Range{0.0, 1e6, true, false}, &spec->twist_tolerance_rad);
+  s.ReadBool("static_correction", &spec->static_correction);
   // Rules that involve several keys, with the key they are reported at.
   if (spec->in_plane_modes > spec->elements)
     s.Fail("in_plane_modes", s.Written("in_plane_modes") + " must be <= elements = " + std::to_string(spec->elements));

@@ -21,8 +21,9 @@ ElasticRing::ElasticRing(const SectionProperties& section, const RingStructureSp
                          double bore_m, BoreShape bore, std::vector<double> columns_rad, double dt_s)
     : model_(Assemble(section, spec, gap_at_bore_m, bore_m, bore)),
       modes_(ComputeModes(model_)),
-      basis_(modes_, spec.in_plane_modes, spec.out_of_plane_modes, std::move(columns_rad)),
-      integrator_(basis_.omega_rad_s(), spec.damping_ratio, spec.integrator),
+      basis_(modes_, spec.in_plane_modes, spec.out_of_plane_modes, std::move(columns_rad), /*keep_rigid=*/false,
+             spec.static_correction),
+      integrator_(basis_.omega_rad_s(), spec.damping_ratio, spec.integrator, basis_.quasi_static()),
       bore_(std::move(bore)) {
   integrator_.SetTimeStep(dt_s);
 }

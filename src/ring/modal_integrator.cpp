@@ -18,10 +18,15 @@ void ModalState::Resize(int n) {
   qdd.setZero(n);
 }
 
-ModalIntegrator::ModalIntegrator(Eigen::VectorXd omega, double damping_ratio, RingIntegrator kind)
-    : omega_(std::move(omega)), ratio_(damping_ratio), kind_(kind) {
+ModalIntegrator::ModalIntegrator(Eigen::VectorXd omega, double damping_ratio, RingIntegrator kind,
+                                 std::vector<char> quasi_static)
+    : omega_(std::move(omega)), ratio_(damping_ratio), kind_(kind), static_(std::move(quasi_static)) {
   if (!(damping_ratio >= 0.0 && std::isfinite(damping_ratio)))
     throw std::invalid_argument("modal integrator: damping ratio must be finite and >= 0");
+  if (!static_.empty() && static_.size() != static_cast<std::size_t>(omega_.size()))
+    throw std::invalid_argument("modal integrator: one quasi-static flag per mode");
+  static_.resize(omega_.size(), 0);
+  for (char f : static_) any_static_ = any_static_ || f != 0;
   damping_ = 2.0 * ratio_ * omega_;
   stiffness_ = omega_.cwiseAbs2();
   inv_lead_.setZero(size());
@@ -37,7 +42,7 @@ void ModalIntegrator::SetTimeStep(double dt) {
   for (int j = 0; j < size(); ++j) {
     // ζ̈_{n+1} (1 + cΔt/2 + kΔt²/4) = Q_{n+1} − c ζ̇* − k ζ*
     inv_lead_(j) = 1.0 / (1.0 + 0.5 * damping_(j) * dt + 0.25 * stiffness_(j) * dt * dt);
-    compliance_(j) = 0.25 * dt * dt * inv_lead_(j);
+    compliance_(j) = static_[j] ? 1.0 / stiffness_(j) : 0.25 * dt * dt * inv_lead_(j);
   }
 }
 
@@ -49,6 +54,9 @@ void ModalIntegrator::Start(const Eigen::VectorXd& Q, ModalState* s) const {
     return;
   }
   s->qdd = Q - damping_.cwiseProduct(s->qd) - stiffness_.cwiseProduct(s->q);
+  if (!any_static_) return;
+  for (int j = 0; j < size(); ++j)
+    if (static_[j]) s->q(j) = compliance_(j) * Q(j), s->qd(j) = 0.0, s->qdd(j) = 0.0;
 }
 
 void ModalIntegrator::Step(const ModalState& from, const Eigen::VectorXd& Q, ModalState* to) const {
@@ -68,6 +76,13 @@ void ModalIntegrator::Step(const ModalState& from, const Eigen::VectorXd& Q, Mod
     to->qd(j) = v_star + 0.5 * h * a;
     to->q(j) = q_star + 0.25 * h * h * a;
   }
+  if (!any_static_) return;
+  for (int j = 0; j < size(); ++j)
+    if (static_[j]) {
+      to->q(j) = compliance_(j) * Q(j);
+      to->qd(j) = (to->q(j) - from.q(j)) / h;
+      to->qdd(j) = 0.0;
+    }
 }
 
 double ModalIntegrator::Energy(const ModalState& s) const {

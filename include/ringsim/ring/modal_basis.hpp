@@ -10,6 +10,19 @@
 // running face (radius D/2) is multiplied by (D/2)/R first.
 // Modal coordinates ζ are those of mass-normalised shapes (kg^½·m). In-plane
 // modes come first, then out-of-plane; each family in ascending frequency.
+//
+// Static correction (mode acceleration; docs/theory.md, "Static correction
+// of the truncated modes"): the flexible in-plane modes not kept still
+// answer a radial load, quasi-statically (their ω lies far above what the
+// cycle excites):  w_res(φ_k) = Σ_l R_kl ℓ_l q_r(φ_l),
+//   R_kl = Σ_{t not kept} w_t(φ_k) w_t(φ_l) / ω_t².
+// The ℓ-weighted R is symmetric positive semi-definite: L^½ R L^½ = V Λ Vᵀ.
+// Its dominant eigenpairs give residual shapes ψ_r = R L^½ v_r / λ_r
+// (= L^-½ v_r on the ring), ℓ-orthonormal, with w_res = Σ_r ψ_r λ_r ψ_rᵀ L q_r:
+// each is a quasi-static "mode" of compliance λ_r. They follow the kept
+// in-plane modes (in_plane_count() includes them; quasi_static() marks them)
+// with ω = 1/√λ_r, so that ζ = Q/ω² and every formula for the modes holds;
+// that ω is no frequency. Tangential loads do not project on them.
 #include <Eigen/Dense>
 #include <vector>
 
@@ -23,11 +36,16 @@ class ModalBasis {
   /// rigid-body modes when `keep_rigid`), sampled at `columns_rad` (angles
   /// from the gap centre, strictly increasing, within one turn).
   /// Throws std::invalid_argument for counts beyond the model or bad columns.
+  /// With `static_correction`, residual shapes of the in-plane modes not
+  /// kept are appended to the in-plane family (see above).
   ModalBasis(const RingModes& modes, int in_plane, int out_of_plane, std::vector<double> columns_rad,
-             bool keep_rigid = false);
+             bool keep_rigid = false, bool static_correction = false);
 
   int size() const { return static_cast<int>(omega_.size()); }
-  int in_plane_count() const { return n_in_; }
+  int in_plane_count() const { return n_in_; }  ///< kept in-plane modes plus residual shapes
+  int residual_shapes() const { return n_residual_; }
+  /// Per entry of size(): 1 for a residual shape (always quasi-static).
+  const std::vector<char>& quasi_static() const { return quasi_static_; }
   int columns() const { return static_cast<int>(columns_.size()); }
   const std::vector<double>& columns_rad() const { return columns_; }
   const Eigen::VectorXd& omega_rad_s() const { return omega_; }     ///< kept modes' ω [rad/s]
@@ -53,10 +71,15 @@ class ModalBasis {
  private:
   std::vector<double> columns_;
   Eigen::VectorXd omega_, length_;
-  int n_in_ = 0;
+  int n_in_ = 0, n_residual_ = 0;
+  std::vector<char> quasi_static_;
   Eigen::MatrixXd w_, v_, u_, b_;      // shapes at the columns
   Eigen::MatrixXd lw_, lv_, lu_, lb_;  // the same times ℓ_k (for Project)
 };
+
+/// Residual shapes kept: eigenvalues λ_r ≥ kResidualShapeTolerance · λ_max
+/// of the ℓ-weighted residual flexibility (ModalBasis) [-].
+inline constexpr double kResidualShapeTolerance = 1e-3;
 
 /// ℓ_k for `columns_rad` on the arc of `g` at radius R (see ModalBasis).
 Eigen::VectorXd ColumnLengths(const RingGeometry& g, double radius_m, const std::vector<double>& columns_rad);

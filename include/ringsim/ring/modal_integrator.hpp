@@ -7,9 +7,12 @@
 //   kQuasiStatic: stiffness only, ζ_j = Q_j/ω_j²; rigid-body modes (ω = 0)
 //                 stay at ζ = 0 — the ring's rigid motion is the cycle's
 //                 business (radial balance h_m, the groove), not the modes'.
+// Entries marked in `quasi_static` (the residual shapes of a static
+// correction, modal_basis.hpp) take ζ = Q/ω² under either kind.
 // The integrator is immutable after SetTimeStep; states are the caller's,
 // so a coupling loop can try several Q_{n+1} from the same committed state.
 #include <Eigen/Dense>
+#include <vector>
 
 #include "ringsim/ring/structure_spec.hpp"
 
@@ -22,7 +25,9 @@ struct ModalState {
 
 class ModalIntegrator {
  public:
-  ModalIntegrator(Eigen::VectorXd omega_rad_s, double damping_ratio, RingIntegrator kind);
+  /// `quasi_static`: empty, or one flag per mode (1: ζ = Q/ω² always).
+  ModalIntegrator(Eigen::VectorXd omega_rad_s, double damping_ratio, RingIntegrator kind,
+                  std::vector<char> quasi_static = {});
 
   int size() const { return static_cast<int>(omega_.size()); }
   RingIntegrator kind() const { return kind_; }
@@ -47,6 +52,8 @@ class ModalIntegrator {
   double ratio_ = 0.0;
   double dt_ = 0.0;
   RingIntegrator kind_;
+  std::vector<char> static_;  ///< per mode: quasi-static whatever kind_
+  bool any_static_ = false;
 };
 
 }  // namespace ringsim::ring

@@ -47,6 +47,11 @@ struct RingStructureSpec {
   /// Twist (out_of_plane_modes > 0): the step is converged when no ring
   /// column's twist β_j differs from the ring's answer by more than this [rad].
   double twist_tolerance_rad = 1e-6;
+  /// Static correction of the truncated in-plane modes (mode acceleration):
+  /// the flexible in-plane modes not kept answer the radial loads
+  /// quasi-statically, through the few shapes of their residual flexibility
+  /// at the film columns (ModalBasis). Off: the kept modes alone.
+  bool static_correction = false;
   // The gap ([ring] gap_width_mm) and the bore shape ([bore]) belong to the
   // whole problem (the 2D film uses them too): cycle::RingSpec::gap_width_m,
   // cycle::BoreSpec.
