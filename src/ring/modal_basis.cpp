@@ -56,36 +56,38 @@ void SampleShapes(const RingModes& modes, const FamilyModes& f, int first, int l
   }
 }
 
-/// The residual shapes of the in-plane modes [first_truncated, size) at the
-/// columns (modal_basis.hpp): w and v shapes (v of the same radial load),
-/// and their compliances λ_r, dominant first.
-void ResidualShapes(const RingModes& modes, int first_truncated, const std::vector<double>& columns,
-                    const Eigen::VectorXd& length, Eigen::MatrixXd* psi_w, Eigen::MatrixXd* psi_v,
-                    Eigen::VectorXd* lambda) {
-  const FamilyModes& f = modes.in_plane;
-  Eigen::MatrixXd w, v;
-  SampleShapes(modes, f, first_truncated, f.size(), columns, &w, &v);
+/// The residual shapes of the family's modes [first_truncated, size) at the
+/// columns (modal_basis.hpp) under the load of its `primary` field (0: the
+/// first, w or u; 1: the second, β): both fields' shapes (the other field's
+/// answer to that load), and their compliances λ_r, dominant first.
+void ResidualShapes(const RingModes& modes, const FamilyModes& f, int first_truncated, int primary,
+                    const std::vector<double>& columns, const Eigen::VectorXd& length, Eigen::MatrixXd* psi_a,
+                    Eigen::MatrixXd* psi_b, Eigen::VectorXd* lambda) {
+  Eigen::MatrixXd a, b;
+  SampleShapes(modes, f, first_truncated, f.size(), columns, &a, &b);
+  const Eigen::MatrixXd& loaded = primary == 0 ? a : b;
   const Eigen::VectorXd inv_omega2 = f.omega2.tail(f.size() - first_truncated).cwiseInverse();
-  const Eigen::MatrixXd r_ww = w * inv_omega2.asDiagonal() * w.transpose();  // R_kl
-  const Eigen::MatrixXd r_vw = v * inv_omega2.asDiagonal() * w.transpose();
+  const Eigen::MatrixXd r_a = a * inv_omega2.asDiagonal() * loaded.transpose();  // R_kl of each field
+  const Eigen::MatrixXd r_b = b * inv_omega2.asDiagonal() * loaded.transpose();
+  const Eigen::MatrixXd& r_loaded = primary == 0 ? r_a : r_b;
   const Eigen::VectorXd root = length.cwiseSqrt();
-  const Eigen::MatrixXd weighted = root.asDiagonal() * r_ww * root.asDiagonal();
+  const Eigen::MatrixXd weighted = root.asDiagonal() * r_loaded * root.asDiagonal();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(weighted);
   if (eig.info() != Eigen::Success) throw std::invalid_argument("ring modal basis: residual flexibility eigen solve failed");
   const Eigen::VectorXd& values = eig.eigenvalues();  // ascending
   const int nc = static_cast<int>(columns.size());
-  const double largest = values.size() > 0 ? values(nc - 1) : 0.0;
+  const double largest = values(nc - 1);
   int kept = 0;
   while (kept < nc && largest > 0.0 && values(nc - 1 - kept) >= kResidualShapeTolerance * largest) ++kept;
-  psi_w->resize(nc, kept);
-  psi_v->resize(nc, kept);
+  psi_a->resize(nc, kept);
+  psi_b->resize(nc, kept);
   lambda->resize(kept);
   for (int r = 0; r < kept; ++r) {
     const int e = nc - 1 - r;
     const Eigen::VectorXd sv = root.cwiseProduct(eig.eigenvectors().col(e));
     (*lambda)(r) = values(e);
-    psi_w->col(r) = r_ww * sv / values(e);
-    psi_v->col(r) = r_vw * sv / values(e);
+    psi_a->col(r) = r_a * sv / values(e);
+    psi_b->col(r) = r_b * sv / values(e);
   }
 }
 
@@ -102,38 +104,55 @@ ModalBasis::ModalBasis(const RingModes& modes, int in_plane, int out_of_plane, s
                                 std::to_string(fi.flexible()) + " and " + std::to_string(fo.flexible()));
   length_ = ColumnLengths(modes.geometry, modes.section.radius_m, columns_);
   const int first_in = keep_rigid ? 0 : fi.rigid, first_out = keep_rigid ? 0 : fo.rigid;
-  const int kept_in = fi.rigid + in_plane - first_in;
-  const int n_out = fo.rigid + out_of_plane - first_out;
-  Eigen::MatrixXd w_kept, v_kept, psi_w, psi_v;
-  Eigen::VectorXd lambda;
+  const int kept_in = fi.rigid + in_plane - first_in, kept_out = fo.rigid + out_of_plane - first_out;
+  // Kept shapes, then (static correction) the residual shapes of the modes
+  // not kept: under radial loads in plane (w), twisting moments out of
+  // plane (β), the loads the coupling applies. A family without kept modes
+  // is not coupled and gets none.
+  Eigen::MatrixXd w_kept, v_kept, u_kept, b_kept, res_w, res_v, res_u, res_b;
+  Eigen::VectorXd lambda_in, lambda_out;
   SampleShapes(modes, fi, first_in, first_in + kept_in, columns_, &w_kept, &v_kept);
-  if (static_correction && fi.rigid + in_plane < fi.size())
-    ResidualShapes(modes, fi.rigid + in_plane, columns_, length_, &psi_w, &psi_v, &lambda);
-  n_residual_ = static_cast<int>(lambda.size());
-  n_in_ = kept_in + n_residual_;
+  SampleShapes(modes, fo, first_out, first_out + kept_out, columns_, &u_kept, &b_kept);
+  if (static_correction && in_plane > 0 && fi.rigid + in_plane < fi.size())
+    ResidualShapes(modes, fi, fi.rigid + in_plane, 0, columns_, length_, &res_w, &res_v, &lambda_in);
+  if (static_correction && out_of_plane > 0 && fo.rigid + out_of_plane < fo.size())
+    ResidualShapes(modes, fo, fo.rigid + out_of_plane, 1, columns_, length_, &res_u, &res_b, &lambda_out);
+  const int res_in = static_cast<int>(lambda_in.size()), res_out = static_cast<int>(lambda_out.size());
+  n_residual_ = res_in + res_out;
+  n_in_ = kept_in + res_in;
+  const int n_out = kept_out + res_out;
   const int nc = columns();
   omega_.resize(n_in_ + n_out);
   quasi_static_.assign(n_in_ + n_out, 0);
   w_.resize(nc, n_in_);
   v_.resize(nc, n_in_);
+  u_.resize(nc, n_out);
+  b_.resize(nc, n_out);
   w_.leftCols(kept_in) = w_kept;
   v_.leftCols(kept_in) = v_kept;
+  u_.leftCols(kept_out) = u_kept;
+  b_.leftCols(kept_out) = b_kept;
+  if (res_in > 0) w_.rightCols(res_in) = res_w, v_.rightCols(res_in) = res_v;
+  if (res_out > 0) u_.rightCols(res_out) = res_u, b_.rightCols(res_out) = res_b;
   for (int j = 0; j < kept_in; ++j) omega_(j) = fi.OmegaRadS(first_in + j);
-  for (int r = 0; r < n_residual_; ++r) {
-    w_.col(kept_in + r) = psi_w.col(r);
-    v_.col(kept_in + r) = psi_v.col(r);
-    omega_(kept_in + r) = 1.0 / std::sqrt(lambda(r));
+  for (int j = 0; j < kept_out; ++j) omega_(n_in_ + j) = fo.OmegaRadS(first_out + j);
+  for (int r = 0; r < res_in; ++r) {
+    omega_(kept_in + r) = 1.0 / std::sqrt(lambda_in(r));
     quasi_static_[kept_in + r] = 1;
   }
-  SampleShapes(modes, fo, first_out, first_out + n_out, columns_, &u_, &b_);
-  for (int j = 0; j < n_out; ++j) omega_(n_in_ + j) = fo.OmegaRadS(first_out + j);
+  for (int r = 0; r < res_out; ++r) {
+    omega_(n_in_ + kept_out + r) = 1.0 / std::sqrt(lambda_out(r));
+    quasi_static_[n_in_ + kept_out + r] = 1;
+  }
   lw_ = length_.asDiagonal() * w_;
   lv_ = length_.asDiagonal() * v_;
-  // The residual shapes answer radial loads only (their v is the radial
-  // load's): a tangential load projects on the kept modes alone.
-  lv_.rightCols(n_residual_).setZero();
   lu_ = length_.asDiagonal() * u_;
   lb_ = length_.asDiagonal() * b_;
+  // The residual shapes answer their family's coupled load only (the other
+  // field is that load's answer): tangential and axial loads project on the
+  // kept modes alone.
+  lv_.rightCols(res_in).setZero();
+  lu_.rightCols(res_out).setZero();
 }
 
 void ModalBasis::Project(const Eigen::VectorXd& q_r, const Eigen::VectorXd& q_t, const Eigen::VectorXd& q_a,

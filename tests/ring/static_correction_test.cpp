@@ -91,6 +91,31 @@ TEST(StaticCorrection, SplitRingEndLoadMatchesEveryFlexibleMode) {
               miss * 1e6, corrected.residual_shapes(), err * 1e6, quadrature * 1e6, scale * 1e6);
 }
 
+TEST(StaticCorrection, ClosedRingRollsUnderAUniformMomentWithFewOutOfPlaneModes) {
+  // The uniform roll β = m R²/(E I_r) is a stiff mode (about the 11th
+  // flexible out-of-plane one): 4 kept modes miss it entirely, the static
+  // correction gives it at every column (tests/cycle/twist_test.cpp has it
+  // with 40 kept modes).
+  const SectionProperties s = SeedSection();
+  const RingModes modes = ComputeModes(AssembleRing(s, testing::Closed(48)));
+  const ModalBasis plain(modes, 0, 4, UniformColumns(72));
+  const ModalBasis corrected(modes, 0, 4, UniformColumns(72), false, true);
+  ASSERT_GT(corrected.residual_shapes(), 0);
+  EXPECT_EQ(corrected.in_plane_count(), 0);
+  const Eigen::VectorXd m = Eigen::VectorXd::Constant(72, 1.0);  // N·m/m along +β
+  const auto twist = [&](const ModalBasis& b) {
+    Eigen::VectorXd Q(b.size()), beta(72);
+    b.Project({}, {}, {}, m, &Q);
+    b.Reconstruct(Q.cwiseQuotient(b.omega_rad_s().cwiseAbs2()), nullptr, nullptr, nullptr, &beta);
+    return beta;
+  };
+  const double expected = s.radius_m * s.radius_m / (s.youngs_modulus_Pa * s.out_of_plane_inertia_m4);
+  EXPECT_LT(twist(plain).cwiseAbs().maxCoeff(), 1e-6 * expected);
+  const Eigen::VectorXd beta = twist(corrected);
+  EXPECT_NEAR(beta.minCoeff(), expected, 1e-3 * expected);
+  EXPECT_NEAR(beta.maxCoeff(), expected, 1e-3 * expected);
+}
+
 TEST(StaticCorrection, IntegratorStepsResidualShapesQuasiStatically) {
   // Newmark for a flagged entry: ζ_{n+1} = Q_{n+1}/ω², compliance 1/ω².
   Eigen::VectorXd omega(2);

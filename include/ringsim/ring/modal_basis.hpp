@@ -12,17 +12,19 @@
 // modes come first, then out-of-plane; each family in ascending frequency.
 //
 // Static correction (mode acceleration; docs/theory.md, "Static correction
-// of the truncated modes"): the flexible in-plane modes not kept still
-// answer a radial load, quasi-statically (their ω lies far above what the
-// cycle excites):  w_res(φ_k) = Σ_l R_kl ℓ_l q_r(φ_l),
-//   R_kl = Σ_{t not kept} w_t(φ_k) w_t(φ_l) / ω_t².
-// The ℓ-weighted R is symmetric positive semi-definite: L^½ R L^½ = V Λ Vᵀ.
-// Its dominant eigenpairs give residual shapes ψ_r = R L^½ v_r / λ_r
-// (= L^-½ v_r on the ring), ℓ-orthonormal, with w_res = Σ_r ψ_r λ_r ψ_rᵀ L q_r:
-// each is a quasi-static "mode" of compliance λ_r. They follow the kept
-// in-plane modes (in_plane_count() includes them; quasi_static() marks them)
-// with ω = 1/√λ_r, so that ζ = Q/ω² and every formula for the modes holds;
-// that ω is no frequency. Tangential loads do not project on them.
+// of the truncated modes"): the flexible modes not kept still answer a
+// load, quasi-statically (their ω lies far above what the cycle excites).
+// In plane, under the radial load q_r:
+//   w_res(φ_k) = Σ_l R_kl ℓ_l q_r(φ_l),  R_kl = Σ_{t not kept} w_t(φ_k) w_t(φ_l) / ω_t²;
+// out of plane likewise with β and the twisting moment m. The ℓ-weighted R
+// is symmetric positive semi-definite: L^½ R L^½ = V Λ Vᵀ. Its dominant
+// eigenpairs give residual shapes ψ_r = R L^½ v_r / λ_r (= L^-½ v_r on the
+// ring), ℓ-orthonormal, with w_res = Σ_r ψ_r λ_r ψ_rᵀ L q_r: each is a
+// quasi-static "mode" of compliance λ_r. They follow their family's kept
+// modes (in_plane_count() includes the in-plane ones; quasi_static() marks
+// them) with ω = 1/√λ_r, so that ζ = Q/ω² and every formula for the modes
+// holds; that ω is no frequency. Their other field (v, u) is the answer to
+// that load; tangential and axial loads do not project on them.
 #include <Eigen/Dense>
 #include <vector>
 
