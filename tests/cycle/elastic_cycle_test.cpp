@@ -229,11 +229,15 @@ TEST(ElasticCycle, FiredDistortedBoreConvergesThroughFiringTdc) {
   // carry most of the gas load and the film's stiffness times the ring's
   // compliance reaches 1e4, where the diagonal-film Newton alone stalls;
   // the modal Newton (finite-difference Jacobian) must carry every step.
+  // The 8 kept modes alone (no static correction): their stiff ends make
+  // the thinnest films and the hardest coupling (with the correction the
+  // film at peak gas pressure is 0.135 µm against 0.074 µm here).
   Problem rigid = Coarse2D(24, 0.2e-3);
   rigid.bore.orders = {2, 4};
   rigid.bore.cos_m = {2e-6, 1e-6};
   rigid.bore.sin_m = {0.0, 0.5e-6};
-  const Problem elastic = Elastic(rigid);
+  Problem elastic = Elastic(rigid);
+  elastic.ring.structure.static_correction = false;
   const CycleResult a = SimulateCycle(rigid), b = SimulateCycle(elastic);
   ExpectPeriodicAndBalanced(b, elastic.cycle.load_tolerance);
   const double var_rigid = MeanCircumferentialVariation(a), var_elastic = MeanCircumferentialVariation(b);

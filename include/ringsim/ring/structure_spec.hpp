@@ -50,8 +50,10 @@ struct RingStructureSpec {
   /// Static correction of the truncated in-plane modes (mode acceleration):
   /// the flexible in-plane modes not kept answer the radial loads
   /// quasi-statically, through the few shapes of their residual flexibility
-  /// at the film columns (ModalBasis). Off: the kept modes alone.
-  bool static_correction = false;
+  /// at the film columns (ModalBasis). Off: the kept modes alone, whose
+  /// ring ends are too stiff unless about one mode per 5 film columns is
+  /// kept (docs/theory.md, "Static correction of the truncated modes").
+  bool static_correction = true;
   // The gap ([ring] gap_width_mm) and the bore shape ([bore]) belong to the
   // whole problem (the 2D film uses them too): cycle::RingSpec::gap_width_m,
   // cycle::BoreSpec.
