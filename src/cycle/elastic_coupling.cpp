@@ -138,6 +138,23 @@ ElasticCoupling::ElasticCoupling(const ConjunctionModel& model, double dt_s)
     const int n_out = basis.size() - m;
     b_ring_.resize(n, n_out);
     for (int r = 0; r < n; ++r) b_ring_.row(r) = basis.beta().row(ring_cols_[r]);
+    // The groove flank (SPEC §6, Eq. 4): its axial force and twist restraint.
+    flank_ = MakeGrooveFlank(p.ring.structure, p.ring.radial_width_m);
+    mass_per_length_kg_m_ = p.ring.density_kg_m3 * p.ring.radial_width_m * p.ring.face_width_m;
+    m_film_.setZero(nphi);
+    k_flank_.setZero(nphi);
+  }
+}
+
+void ElasticCoupling::AddFlankMoments() {
+  // The flank's moment at the film's β (the film moment's β), so that the
+  // twist Newton's F(β) = β − β'(β) takes both at one state.
+  m_t_ = m_film_;
+  k_flank_.setZero();
+  for (int j : ring_cols_) {
+    const FlankMoment f = FlankReaction(flank_, axial_N_per_m_, beta_[j]);
+    m_t_(j) += f.moment_N;
+    k_flank_(j) = f.stiffness_N;
   }
 }
 
@@ -302,8 +319,12 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
   // integrator step) → β'; stop when max |β' − β| ≤ twist_tolerance.
   // Otherwise F(β) = β − β'(β) = 0 by Newton with the film's twist
   // stiffness per column, k_j = −dm_j/dβ (one extra solve at a uniform
-  // tilt), as diagonal and the ring's out-of-plane step compliance exactly:
-  // F' = I + B diag(c) Bᵀ diag(ℓ k) (B the kept β shapes), by Woodbury.
+  // tilt), plus the groove flank's exact −dm_f/dβ (groove_flank.hpp: k_β
+  // seated, less where the contact lifts, 0 with groove = "none"), as
+  // diagonal and the ring's out-of-plane step compliance exactly:
+  // F' = I + B diag(c) Bᵀ diag(ℓ k) (B the kept β shapes), by Woodbury
+  // (TwistNewtonStep). The flank's k_β ≈ 10³ × the ring's rolling stiffness
+  // is linear while seated: the Newton takes it in one update.
   const auto& spec = model_.problem().ring.structure;
   const int n = static_cast<int>(ring_cols_.size()), m_in = static_cast<int>(w_ring_.cols());
   const int n_out = static_cast<int>(b_ring_.cols());
@@ -315,6 +336,11 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
   double accepted_change = INFINITY, fraction = 1.0;
   int halvings = 0;
   const double crown = *std::max_element(model_.profile_node_m().begin(), model_.profile_node_m().end());
+  // The groove flank's axial force (uniform around the ring: the gas, the
+  // lagged mean friction per neutral-axis length and the inertia).
+  axial_N_per_m_ = FlankAxialForce_N_per_m(c.p_combustion_Pa, c.p_crankcase_Pa, model_.problem().ring.radial_width_m,
+                                           face_to_axis_ * friction_N_per_m_, mass_per_length_kg_m_,
+                                           acceleration_m_s2_);
   for (int outer = 1;; ++outer) {
     c.column_twist_rad = beta_;
     CouplingSummary s = StepInPlane(c, applied, h, ws);
@@ -324,7 +350,8 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
     total = s;
     if (!s.converged) return total;
     h = s.balance.h_min_m;
-    TwistMoments(ws, m_t_);
+    TwistMoments(ws, m_film_);
+    AddFlankMoments();
     Deflect();  // the in-plane answer is unchanged (q_r the same): this adds β'
     double change = 0.0;
     for (int j : ring_cols_) change = std::max(change, std::abs(rws_.beta(j) - beta_[j]));
@@ -347,7 +374,7 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
       return total;
     }
     // Film twist stiffness per column: the moment's change under a uniform
-    // extra tilt that moves the face edges by 1e-3 h_m.
+    // extra tilt that moves the face edges by 1e-3 h_m; the flank's is exact.
     const double dbeta = 1e-3 * h / b_half;
     for (std::size_t j = 0; j < beta_.size(); ++j) probe[j] = beta_[j] + dbeta;
     c.column_offset_m = offset_;
@@ -355,23 +382,29 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
     const ConjunctionLoads shifted = SolveConjunctionLoads(model_, c, h, false, ws);
     total.reynolds_solves += shifted.solves;
     TwistMoments(ws, m_probe);
-    Eigen::VectorXd r(n), k(n);
+    Eigen::VectorXd r(n), k(n), answer(n), now(n), moment(n), film(n);
     for (int i = 0; i < n; ++i) {
       const int j = ring_cols_[i];
       r(i) = rws_.beta(j) - beta_[j];
-      k(i) = std::max(0.0, -(m_probe(j) - m_t_(j)) / dbeta);
+      k(i) = std::max(0.0, -(m_probe(j) - m_film_(j)) / dbeta);
+      answer(i) = rws_.beta(j);
+      now(i) = beta_[j];
+      moment(i) = m_t_(j);
+      film(i) = m_film_(j);
     }
-    Eigen::VectorXd d = r;
-    if (n_out > 0 && k.sum() > 0.0) {
-      Eigen::VectorXd cc(n_out);
-      for (int q = 0; q < n_out; ++q) {
-        const double w = ring_.basis().omega_rad_s()(m_in + q);
-        cc(q) = started_ ? ring_.integrator().compliance()(m_in + q) : (w > 0.0 ? 1.0 / (w * w) : 0.0);
-      }
-      const Eigen::MatrixXd A = cc.asDiagonal() * b_ring_.transpose() * length_ring_.cwiseProduct(k).asDiagonal();
-      const Eigen::MatrixXd small = Eigen::MatrixXd::Identity(n_out, n_out) + A * b_ring_;
-      d -= b_ring_ * small.partialPivLu().solve(A * r);
+    Eigen::VectorXd cc(n_out);
+    for (int q = 0; q < n_out; ++q) {
+      const double w = ring_.basis().omega_rad_s()(m_in + q);
+      cc(q) = started_ ? ring_.integrator().compliance()(m_in + q) : (w > 0.0 ? 1.0 / (w * w) : 0.0);
     }
+    // The flank's restraint is stiff and piecewise linear: the update solves
+    // the linearised film with the exact flank (SolveLinearisedTwist); the
+    // free ring keeps the Newton step on the fixed point.
+    const Eigen::VectorXd d =
+        flank_.enabled ? Eigen::VectorXd(SolveLinearisedTwist(b_ring_, cc, length_ring_, answer, now, moment, film, k,
+                                                              flank_, axial_N_per_m_) -
+                                         now)
+                       : TwistNewtonStep(b_ring_, cc, length_ring_, k, r);
     // Trust region: the tilt moves no column's face edge by more than half
     // its film plus a tenth of the crown (the tilted profile is re-zeroed,
     // so a tilt moves the film's shape, not its minimum).
@@ -391,15 +424,21 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
   }
   // The accepted twist: β in use (the film in ws), the ring's answer within
   // the tolerance (committed).
-  double sum = 0.0, length = 0.0, most = 0.0;
+  double sum = 0.0, length = 0.0, most = 0.0, flank_most = 0.0, pivoting = 0.0;
   for (int i = 0; i < n; ++i) {
     const int j = ring_cols_[i];
     sum += length_ring_(i) * beta_[j];
     length += length_ring_(i);
     most = std::max(most, std::abs(beta_[j]));
+    const FlankMoment f = FlankReaction(flank_, axial_N_per_m_, beta_[j]);
+    flank_most = std::max(flank_most, std::abs(f.moment_N));
+    if (f.pivoting) pivoting += length_ring_(i);
   }
   total.twist_mean_rad = length > 0.0 ? sum / length : 0.0;
   total.twist_max_abs_rad = most;
+  total.flank_axial_force_N_per_m = axial_N_per_m_;
+  total.flank_moment_max_abs_N = flank_most;
+  total.flank_pivot_fraction = length > 0.0 ? pivoting / length : 0.0;
   return total;
 }
 

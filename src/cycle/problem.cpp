@@ -158,6 +158,12 @@ bool Problem::IsValid(std::string* why) const {
     return false;
   if (!Section("ring.structure", why, [&](std::string* w) {
         if (!ring.structure.IsValid(w)) return false;
+        if (ring.structure.flank_contact_width_m > ring.radial_width_m) {
+          char radial[32];
+          std::snprintf(radial, sizeof radial, "%.6g", ring.radial_width_m);
+          return validation::RejectField(w, "flank_contact_width_m", ring.structure.flank_contact_width_m,
+                                         std::string("must be <= the ring's radial width ") + radial + " m");
+        }
         // At least 8 elements per wavelength of the highest bore order keeps
         // the Hermite interpolation of cos nφ below ~1e-4 relative.
         int highest = 0;

@@ -189,6 +189,7 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
     liner = LinerFilm(-b, geo.stroke_m + b, static_cast<int>(std::ceil((geo.stroke_m + 2.0 * b) / (b / 8.0))),
                       problem.reynolds.supply_film_m);
   CycleResult result;
+  result.out_of_plane = elastic && problem.ring.structure.out_of_plane_modes > 0;
   std::vector<CrankStepResult> rows(steps);
   CircumferentialResult around;
   if (model.two_d()) {
@@ -269,6 +270,7 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       };
       try {
         if (elastic) {
+          elastic->SetPistonAcceleration(engine::PistonAcceleration_m_s2(geo, theta));  // the flank's inertia load
           coupled = elastic->Step(c, applied, guess, ws);
           c.column_offset_m = elastic->offsets();  // the outputs see the accepted film
           c.column_twist_rad = elastic->twists();  // and its twist (empty without out-of-plane modes)
@@ -353,6 +355,9 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
         // without out-of-plane modes); the friction's moment enters the
         // next step (ElasticCoupling::SetFriction).
         row.twist_rad = coupled.twist_mean_rad;
+        row.flank_axial_force_N_per_m = coupled.flank_axial_force_N_per_m;
+        row.flank_moment_max_abs_N = coupled.flank_moment_max_abs_N;
+        row.flank_pivot_fraction = coupled.flank_pivot_fraction;
         elastic->SetFriction(out.friction_viscous_N_per_m + out.friction_boundary_N_per_m);
         elastic->Commit();
       } else if (model.two_d()) {  // the rigid ring: Δ is the bore deviation

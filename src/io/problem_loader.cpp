@@ -535,7 +535,7 @@ cycle::Problem ParseProblem(std::string_view toml_text, const std::string& file_
   ReadRing(ring, &p.ring);
   ReadProfile(ring.Sub("profile"), p.ring.face_width_m, base_dir, &p.ring.profile,
               &p.data_files.profile_table);
-  detail::ReadRingStructure(ring, &p.ring.structure);
+  detail::ReadRingStructure(ring, p.ring.radial_width_m, &p.ring.structure);
   ReadLiner(top.Sub("liner"), &p.liner, &p.contact);
   p.contact.ring_modulus_Pa = p.ring.youngs_modulus_Pa;
   p.contact.ring_poisson = p.ring.poisson_ratio;

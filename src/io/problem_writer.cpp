@@ -184,6 +184,10 @@ std::string ToToml(const cycle::Problem& p, const std::string& relative_to) {
   w.Int("max_coupling_iterations", st.max_coupling_iterations);
   w.Si("coupling_relaxation", st.coupling_relaxation, kSame);
   w.Si("twist_tolerance_urad", st.twist_tolerance_rad, kMicro);
+  w.Enum("groove", st.groove);
+  // 0: the documented defaults, which follow the ring's radial width.
+  if (st.flank_contact_width_m > 0.0) w.Si("flank_contact_width_mm", st.flank_contact_width_m, kMilli);
+  if (st.flank_stiffness_Pa_per_m > 0.0) w.Si("flank_stiffness_Pa_per_m", st.flank_stiffness_Pa_per_m, kSame);
 
   w.Section("liner");
   w.Si("temperature_tdc_C", p.liner.temperature_tdc_K, kCelsius);

@@ -55,6 +55,14 @@ const Column kColumns[] = {
     {"reynolds_solves", [](const cycle::CrankStepResult& r) { return double(r.reynolds_solves); }},
 };
 
+// With twist (CycleResult::out_of_plane) only, after kColumns: the groove
+// flank (cycle/groove_flank.hpp); a cycle without it keeps its file as before.
+const Column kFlankColumns[] = {
+    {"flank_axial_force_N_per_m", [](const cycle::CrankStepResult& r) { return r.flank_axial_force_N_per_m; }},
+    {"flank_moment_max_abs_N", [](const cycle::CrankStepResult& r) { return r.flank_moment_max_abs_N; }},
+    {"flank_pivot_fraction", [](const cycle::CrankStepResult& r) { return r.flank_pivot_fraction; }},
+};
+
 const char* TerminationName(cycle::CycleTermination t) {
   switch (t) {
     case cycle::CycleTermination::kPeriodic: return "periodic";
@@ -69,16 +77,21 @@ const char* TerminationName(cycle::CycleTermination t) {
 std::string CycleCsv(const cycle::CycleResult& result) {
   std::string out;
   out.reserve(result.steps.size() * 400);
-  for (size_t c = 0; c < std::size(kColumns); ++c) {
+  const size_t extra = result.out_of_plane ? std::size(kFlankColumns) : 0;
+  const size_t count = std::size(kColumns) + extra;
+  auto column = [&](size_t c) -> const Column& {
+    return c < std::size(kColumns) ? kColumns[c] : kFlankColumns[c - std::size(kColumns)];
+  };
+  for (size_t c = 0; c < count; ++c) {
     if (c) out += ',';
-    out += kColumns[c].header;
+    out += column(c).header;
   }
   out += '\n';
   char buf[32];
   for (const auto& row : result.steps) {
-    for (size_t c = 0; c < std::size(kColumns); ++c) {
+    for (size_t c = 0; c < count; ++c) {
       if (c) out += ',';
-      std::snprintf(buf, sizeof buf, "%.9g", kColumns[c].value(row));
+      std::snprintf(buf, sizeof buf, "%.9g", column(c).value(row));
       out += buf;
     }
     out += '\n';

@@ -7,7 +7,8 @@
 namespace ringsim::io::detail {
 
 /// Reads `model` of `ring` (the [ring] section) and its sub-table `structure`.
-/// Unknown keys, wrong types and out-of-range values are InputErrors.
-void ReadRingStructure(const Section& ring, ring::RingStructureSpec* spec);
+/// Unknown keys, wrong types and out-of-range values are InputErrors;
+/// `radial_width_m` ([ring] radial_width_mm, SI) bounds the flank contact width.
+void ReadRingStructure(const Section& ring, double radial_width_m, ring::RingStructureSpec* spec);
 
 }  // namespace ringsim::io::detail

@@ -59,6 +59,13 @@ bool RingStructureSpec::IsValid(std::string* why) const {
     return validation::RejectField(why, "coupling_relaxation", coupling_relaxation, "must be in (0, 1]");
   if (!(std::isfinite(twist_tolerance_rad) && twist_tolerance_rad > 0.0))
     return validation::RejectField(why, "twist_tolerance_rad", twist_tolerance_rad, "must be > 0");
+  // 0 selects the documented default (structure_spec.hpp).
+  if (!(std::isfinite(flank_contact_width_m) && flank_contact_width_m >= 0.0))
+    return validation::RejectField(why, "flank_contact_width_m", flank_contact_width_m,
+                                   "must be > 0 (or 0: the radial width)");
+  if (!(std::isfinite(flank_stiffness_Pa_per_m) && flank_stiffness_Pa_per_m >= 0.0))
+    return validation::RejectField(why, "flank_stiffness_Pa_per_m", flank_stiffness_Pa_per_m,
+                                   "must be > 0 (or 0: the default E_groove / w_c)");
   return true;
 }
 

@@ -9,6 +9,8 @@
 //      puts the pressure peak at x > 0 and twists the ring to β > 0;
 //  (c) a short fired 2D cycle with out-of-plane modes is periodic and
 //      reports a non-zero twist.
+// The coupled cases take groove = "none" (the free ring, no flank
+// reaction); tests/cycle/groove_flank_test.cpp puts the ring on its flanks.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -101,6 +103,7 @@ Problem SqueezeProblem(double crown_offset_m) {
   p.ring.structure.elements = 36;
   p.ring.structure.in_plane_modes = 6;
   p.ring.structure.out_of_plane_modes = 16;
+  p.ring.structure.groove = ring::GrooveModel::kNone;  // the free ring (groove_flank_test.cpp: on the flanks)
   return p;
 }
 
@@ -158,6 +161,7 @@ TEST(Twist, FiredCycleWithOutOfPlaneModesIsPeriodicAndTwists) {
   p.ring.structure.elements = 36;
   p.ring.structure.in_plane_modes = 8;
   p.ring.structure.out_of_plane_modes = 16;
+  p.ring.structure.groove = ring::GrooveModel::kNone;  // the free ring (groove_flank_test.cpp: on the flanks)
   const CycleResult r = SimulateCycle(p);
   EXPECT_EQ(r.summary.termination, CycleTermination::kPeriodic) << r.summary.message;
   double lo = INFINITY, hi = -INFINITY, sum = 0.0;

@@ -39,6 +39,14 @@ struct CrankStepResult {
   double oil_net_inflow_kg_s = 0.0;  ///< net oil into the conjunction (combustion side − crankcase side) [kg/s]
   double oil_content_kg = 0.0;       ///< oil in the conjunction Σ ρθh dx · πD [kg]
   double twist_rad = 0.0;            ///< β; 0 for the rigid ring
+  /// Elastic ring with twist: the groove flank's axial force per unit
+  /// neutral-axis length, > 0 onto the lower flank (toward the crankcase)
+  /// [N/m], the extreme |m_f| of its twisting moment over the ring [N·m/m]
+  /// and the fraction of the ring that pivots on the flank's edge [-]
+  /// (cycle/groove_flank.hpp); 0 otherwise.
+  double flank_axial_force_N_per_m = 0.0;
+  double flank_moment_max_abs_N = 0.0;
+  double flank_pivot_fraction = 0.0;
   /// 2D: extrema over the ring's columns of Δ_j = R_b(φ_j) − R_0 − w_j, the
   /// bore deviation less the elastic ring's outward deflection (before the
   /// film's shift to min 0), so delta_max − delta_min is the film's variation
@@ -130,6 +138,9 @@ struct CycleResult {
   std::vector<double> liner_z_m, liner_film_m;
   std::array<StrokeSummary, 4> strokes;
   CycleSummary summary;
+  /// The elastic ring had out-of-plane modes (twist and the groove flank):
+  /// cycle.csv adds the flank's columns.
+  bool out_of_plane = false;
 };
 
 }  // namespace ringsim::cycle

@@ -17,6 +17,7 @@
 #include <Eigen/Dense>
 
 #include "ringsim/cycle/conjunction.hpp"
+#include "ringsim/cycle/groove_flank.hpp"
 #include "ringsim/cycle/radial_balance.hpp"
 #include "ringsim/ring/elastic_ring.hpp"
 
@@ -47,6 +48,15 @@ struct CouplingSummary {
   double twist_mean_rad = 0.0, twist_max_abs_rad = 0.0;
   int twist_iterations = 0;   ///< twist updates (outer iterations) of the step [-]
   double twist_change_rad = 0.0;  ///< max |β'_j − β_j| of the accepted state [rad]
+  /// Groove flank (twist only; cycle/groove_flank.hpp): the net axial force
+  /// per unit neutral-axis length, > 0 onto the lower flank [N/m] (uniform
+  /// around the ring), the extreme |m_f,j| of the flank's twisting moment
+  /// [N·m/m] and the ℓ-weighted fraction of the ring that pivots on the
+  /// flank's edge (m_f at its capacity) [-]; 0 with groove = "none" (the
+  /// force still reported).
+  double flank_axial_force_N_per_m = 0.0;
+  double flank_moment_max_abs_N = 0.0;
+  double flank_pivot_fraction = 0.0;
   std::string message;        ///< why it stopped, when not converged
 };
 
@@ -70,6 +80,9 @@ class ElasticCoupling {
   /// of the last accepted step: its lever (half the radial width, face to
   /// centroid) adds a twisting moment to the next steps (lagged one step).
   void SetFriction(double friction_N_per_m) { friction_N_per_m_ = friction_N_per_m; }
+  /// The piston's acceleration d²z/dt² (toward the crankcase) at the next
+  /// Step [m/s²]: the ring's inertia in the axial force on the groove flank.
+  void SetPistonAcceleration(double acceleration_m_s2) { acceleration_m_s2_ = acceleration_m_s2; }
   /// β_j of the last Step [rad] (empty without out-of-plane modes).
   std::span<const double> twists() const { return beta_; }
   /// The twisting moment per unit neutral-axis length at every column of
@@ -126,8 +139,17 @@ class ElasticCoupling {
   double half_radial_m_ = 0.0;     ///< a/2: lever of the face friction about the centroid [m]
   double friction_N_per_m_ = 0.0;  ///< last accepted step's friction along +x [N/m]
   std::vector<double> beta_;       ///< β_j in use [rad]
-  Eigen::VectorXd m_t_;            ///< twisting moment per neutral-axis length [N·m/m]
+  Eigen::VectorXd m_t_;            ///< twisting moment per neutral-axis length, film + friction + flank [N·m/m]
   Eigen::MatrixXd b_ring_;         ///< out-of-plane mode shapes β at the ring's columns
+  // Groove flank (SPEC §6, Eq. 4; cycle/groove_flank.hpp), with twist.
+  GrooveFlank flank_;
+  double mass_per_length_kg_m_ = 0.0;  ///< ρ a b [kg/m]
+  double acceleration_m_s2_ = 0.0;     ///< piston d²z/dt² of the step [m/s²]
+  double axial_N_per_m_ = 0.0;         ///< F of the step [N/m]
+  Eigen::VectorXd m_film_;             ///< the film's and friction's part of m_t_ [N·m/m]
+  Eigen::VectorXd k_flank_;            ///< −dm_f/dβ per column [N·m/m per rad]
+  /// m_t_ = m_film_ + the flank's m_f(β_j) at β in use; k_flank_ its stiffness.
+  void AddFlankMoments();
 };
 
 }  // namespace ringsim::cycle

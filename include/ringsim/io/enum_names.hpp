@@ -138,6 +138,12 @@ struct EnumNames<ring::RingIntegrator> {
       {{E::kNewmark, "newmark"}, {E::kQuasiStatic, "quasi_static"}}};
 };
 
+template <>
+struct EnumNames<ring::GrooveModel> {
+  using E = ring::GrooveModel;
+  static constexpr std::array<EnumEntry<E>, 2> entries{{{E::kFlanks, "flanks"}, {E::kNone, "none"}}};
+};
+
 /// The file name of an enumerator ("" for a value outside the table).
 template <class E>
 constexpr std::string_view ToString(E value) {

@@ -16,6 +16,18 @@ enum class RingIntegrator {
   kQuasiStatic  ///< stiffness only: ζ = Q/ω² for every flexible mode
 };
 
+/// How the piston's groove holds the ring out of plane (SPEC §6, Eq. 4:
+/// the groove reaction; docs/theory.md, "Groove flank").
+enum class GrooveModel {
+  kFlanks,  ///< the ring sits on the flank its axial load presses it onto; the flank restrains its twist
+  kNone     ///< a free ring: no groove reaction (the twist of the film's moments alone)
+};
+
+/// The Winkler stiffness of the flank contact when none is given:
+/// E_groove / w_c with E_groove = 70 GPa (the piston's aluminium alloy),
+/// i.e. a contact layer as deep as it is wide (docs/theory.md, "Groove flank") [Pa].
+inline constexpr double kDefaultGrooveModulus_Pa = 70e9;
+
 /// Bore distortion R_b(φ) = R_0 + Σ_n (a_n cos nφ + b_n sin nφ), n = 2, 3, …
 /// (SPEC §6), φ from the ring gap centre. Element i of each array is order
 /// n = i + 2; the arrays may have different lengths (missing terms are 0).
@@ -47,6 +59,15 @@ struct RingStructureSpec {
   /// Twist (out_of_plane_modes > 0): the step is converged when no ring
   /// column's twist β_j differs from the ring's answer by more than this [rad].
   double twist_tolerance_rad = 1e-6;
+  /// Out of plane (out_of_plane_modes > 0): the groove's flank reaction.
+  GrooveModel groove = GrooveModel::kFlanks;
+  /// Radial width w_c of the flank contact [m]; 0: the ring's radial width a
+  /// (cycle::RingSpec::radial_width_m). At most a (cycle::Problem::IsValid).
+  double flank_contact_width_m = 0.0;
+  /// Winkler stiffness k_n of the flank contact, contact pressure per unit
+  /// axial closure [Pa/m]; 0: kDefaultGrooveModulus_Pa / w_c. The flank's
+  /// rotational stiffness is k_β = k_n w_c³/12 per unit length [N·m/m per rad].
+  double flank_stiffness_Pa_per_m = 0.0;
   // The gap ([ring] gap_width_mm) and the bore shape ([bore]) belong to the
   // whole problem (the 2D film uses them too): cycle::RingSpec::gap_width_m,
   // cycle::BoreSpec.
