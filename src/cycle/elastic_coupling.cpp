@@ -142,7 +142,6 @@ ElasticCoupling::ElasticCoupling(const ConjunctionModel& model, double dt_s)
     flank_ = MakeGrooveFlank(p.ring.structure, p.ring.radial_width_m);
     mass_per_length_kg_m_ = p.ring.density_kg_m3 * p.ring.radial_width_m * p.ring.face_width_m;
     m_film_.setZero(nphi);
-    k_flank_.setZero(nphi);
   }
 }
 
@@ -150,12 +149,7 @@ void ElasticCoupling::AddFlankMoments() {
   // The flank's moment at the film's β (the film moment's β), so that the
   // twist Newton's F(β) = β − β'(β) takes both at one state.
   m_t_ = m_film_;
-  k_flank_.setZero();
-  for (int j : ring_cols_) {
-    const FlankMoment f = FlankReaction(flank_, axial_N_per_m_, beta_[j]);
-    m_t_(j) += f.moment_N;
-    k_flank_(j) = f.stiffness_N;
-  }
+  for (int j : ring_cols_) m_t_(j) += FlankReaction(flank_, axial_N_per_m_, beta_[j]).moment_N;
 }
 
 void ElasticCoupling::TwistMoments(const ConjunctionWorkspace& ws, Eigen::VectorXd& m) const {
@@ -319,12 +313,12 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
   // integrator step) → β'; stop when max |β' − β| ≤ twist_tolerance.
   // Otherwise F(β) = β − β'(β) = 0 by Newton with the film's twist
   // stiffness per column, k_j = −dm_j/dβ (one extra solve at a uniform
-  // tilt), plus the groove flank's exact −dm_f/dβ (groove_flank.hpp: k_β
-  // seated, less where the contact lifts, 0 with groove = "none"), as
-  // diagonal and the ring's out-of-plane step compliance exactly:
+  // tilt), as diagonal and the ring's out-of-plane step compliance exactly:
   // F' = I + B diag(c) Bᵀ diag(ℓ k) (B the kept β shapes), by Woodbury
-  // (TwistNewtonStep). The flank's k_β ≈ 10³ × the ring's rolling stiffness
-  // is linear while seated: the Newton takes it in one update.
+  // (TwistNewtonStep). On the groove's flanks (groove_flank.hpp) the update
+  // instead solves that linearised film with the flank's clamped restraint
+  // exact (SolveLinearisedTwist): its k_β ≈ 10³ × the ring's rolling
+  // stiffness and its pivot defeat a plain Newton step at light axial loads.
   const auto& spec = model_.problem().ring.structure;
   const int n = static_cast<int>(ring_cols_.size()), m_in = static_cast<int>(w_ring_.cols());
   const int n_out = static_cast<int>(b_ring_.cols());
@@ -369,6 +363,9 @@ CouplingSummary ElasticCoupling::Step(ConjunctionCondition c, double applied, do
       std::ostringstream os;
       os << "elastic coupling: twist did not converge in " << outer << " updates: max |change of beta| = " << change
          << " rad > tolerance " << spec.twist_tolerance_rad << " rad";
+      if (flank_.enabled && spec.integrator == ring::RingIntegrator::kNewmark)
+        os << " (the groove flank's stiff roll rings undamped under Newmark at these steps: try [ring.structure] "
+              "integrator = \"quasi_static\"; docs/theory.md, \"Groove flank\")";
       total.converged = false;
       total.message = os.str();
       return total;

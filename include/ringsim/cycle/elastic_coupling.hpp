@@ -147,8 +147,7 @@ class ElasticCoupling {
   double acceleration_m_s2_ = 0.0;     ///< piston d²z/dt² of the step [m/s²]
   double axial_N_per_m_ = 0.0;         ///< F of the step [N/m]
   Eigen::VectorXd m_film_;             ///< the film's and friction's part of m_t_ [N·m/m]
-  Eigen::VectorXd k_flank_;            ///< −dm_f/dβ per column [N·m/m per rad]
-  /// m_t_ = m_film_ + the flank's m_f(β_j) at β in use; k_flank_ its stiffness.
+  /// m_t_ = m_film_ + the flank's m_f(β_j) at β in use.
   void AddFlankMoments();
 };
 

@@ -60,7 +60,8 @@ FlankMoment FlankReaction(const GrooveFlank& flank, double axial_force_N_per_m, 
 /// The twist Newton's linear solve: d with (I + B diag(c) Bᵀ diag(ℓ k)) d = r
 /// by Woodbury (an n_out × n_out solve); B the kept out-of-plane modes' β
 /// at the ring's columns (n × n_out), c their step compliance, ℓ the
-/// columns' lengths and k ≥ 0 the twist stiffness per column (film and flank).
+/// columns' lengths and k ≥ 0 the twist stiffness per column (the film's;
+/// the free ring's update in ElasticCoupling::Step).
 Eigen::VectorXd TwistNewtonStep(const Eigen::MatrixXd& B, const Eigen::VectorXd& c, const Eigen::VectorXd& length,
                                 const Eigen::VectorXd& k, const Eigen::VectorXd& r);
 
