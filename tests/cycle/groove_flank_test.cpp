@@ -178,7 +178,10 @@ Problem FiredTwistProblem(ring::GrooveModel groove, ring::RingIntegrator integra
 }
 
 TEST(GrooveFlank, FiredCycleOnTheFlanksTwistsFarLessThanTheFreeRing) {
-  const CycleResult r = SimulateCycle(FiredTwistProblem(ring::GrooveModel::kFlanks, ring::RingIntegrator::kQuasiStatic));
+  // Quasi-static: under Newmark the flank's stiff roll rings (docs/theory.md,
+  // "Groove flank") and the twist iteration fails at 300° of the 2nd cycle.
+  const CycleResult r =
+      SimulateCycle(FiredTwistProblem(ring::GrooveModel::kFlanks, ring::RingIntegrator::kQuasiStatic));
   EXPECT_EQ(r.summary.termination, CycleTermination::kPeriodic) << r.summary.message;
   ASSERT_TRUE(r.out_of_plane);
   double lo = INFINITY, hi = -INFINITY, f_lo = INFINITY, f_hi = -INFINITY, moment = 0.0, pivot = 0.0;
@@ -202,8 +205,8 @@ TEST(GrooveFlank, FiredCycleOnTheFlanksTwistsFarLessThanTheFreeRing) {
               "over 340-420 deg %.4e rad; free ring, Newmark: -0.0100..+0.0037); flank force "
               "%.1f..%.1f N/m (min %.1f over 340-420 deg), %d of %zu steps on the upper flank; max |m_f| %.4f N·m/m; "
               "max pivoting fraction %.3f; %.2f coupling iterations per step (at most %d); FMEP %.2f Pa; %d cycles\n",
-              lo, hi, at_most, firing_twist, f_lo, f_hi, f_firing, upper, r.steps.size(), moment, pivot, r.summary.mean_coupling_iterations,
-              r.summary.max_coupling_iterations, r.summary.fmep_Pa, r.summary.cycles_to_periodic);
+              lo, hi, at_most, firing_twist, f_lo, f_hi, f_firing, upper, r.steps.size(), moment, pivot,
+              r.summary.mean_coupling_iterations, r.summary.max_coupling_iterations, r.summary.fmep_Pa, r.summary.cycles_to_periodic);
   EXPECT_GT(f_firing, 1e3);  // > 3 bar over the flank: pressed onto the lower flank around firing
   EXPECT_GT(f_hi, 1e4);
   EXPECT_LT(firing_twist, 1e-4);  // seated around firing; the free ring reaches 1e-2 there
