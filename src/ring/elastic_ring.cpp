@@ -15,6 +15,20 @@ RingFeModel Assemble(const SectionProperties& section, const RingStructureSpec& 
   return AssembleRing(section, SplitRingGeometry(gap_at_bore_m, bore_m, spec.elements));
 }
 
+/// The entries the integrator steps quasi-statically whatever its kind: the
+/// residual shapes of a static correction and, on the groove's flanks,
+/// every out-of-plane entry. The seated flank restrains the roll about
+/// 1000 times more stiffly than the ring itself (docs/theory.md, "Groove
+/// flank"), which puts the restrained out-of-plane modes far above the
+/// cycle's excitation; under Newmark their undamped ringing kept the twist
+/// iteration from converging in the fired cycle.
+std::vector<char> QuasiStaticEntries(const ModalBasis& basis, const RingStructureSpec& spec) {
+  std::vector<char> flags = basis.quasi_static();
+  if (spec.groove == GrooveModel::kFlanks)
+    for (int j = basis.in_plane_count(); j < basis.size(); ++j) flags[j] = 1;
+  return flags;
+}
+
 }  // namespace
 
 ElasticRing::ElasticRing(const SectionProperties& section, const RingStructureSpec& spec, double gap_at_bore_m,
@@ -23,7 +37,7 @@ ElasticRing::ElasticRing(const SectionProperties& section, const RingStructureSp
       modes_(ComputeModes(model_)),
       basis_(modes_, spec.in_plane_modes, spec.out_of_plane_modes, std::move(columns_rad), /*keep_rigid=*/false,
              spec.static_correction),
-      integrator_(basis_.omega_rad_s(), spec.damping_ratio, spec.integrator, basis_.quasi_static()),
+      integrator_(basis_.omega_rad_s(), spec.damping_ratio, spec.integrator, QuasiStaticEntries(basis_, spec)),
       bore_(std::move(bore)) {
   integrator_.SetTimeStep(dt_s);
 }
