@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,10 +15,6 @@
 namespace ringsim::cycle {
 
 ring::BoreShape RingBoreShape(const BoreSpec& bore) {
-  if (!bore.table_phi_rad.empty())
-    throw InputError("", 0, "bore.file",
-                     "a measured bore table is not supported with [ring] model = \"elastic\" yet; give "
-                     "distortion_orders");
   ring::BoreShape shape;
   for (std::size_t i = 0; i < bore.orders.size(); ++i) {
     const int n = bore.orders[i];
@@ -29,6 +26,25 @@ ring::BoreShape RingBoreShape(const BoreSpec& bore) {
     }
     shape.cos_m[k] += i < bore.cos_m.size() ? bore.cos_m[i] : 0.0;
     shape.sin_m[k] += i < bore.sin_m.size() ? bore.sin_m[i] : 0.0;
+  }
+  if (bore.table_phi_rad.empty()) return shape;
+  // A measured table: its orders 2..8 by the Fourier integrals of its
+  // periodic linear interpolant (trapezoid rule on kSamples points, exact
+  // to roundoff for the piecewise-linear curve's low orders at this
+  // density). The film's Δ(φ) takes the table itself (BoreSpec::Deviation_m);
+  // the ring's shape is its smooth part, as ring::BoreShape holds.
+  BoreSpec table_only;
+  table_only.table_phi_rad = bore.table_phi_rad;
+  table_only.table_deviation_m = bore.table_deviation_m;
+  constexpr int kSamples = 8192, kHighestOrder = 8;
+  shape.cos_m.resize(kHighestOrder - 1, 0.0);
+  shape.sin_m.resize(kHighestOrder - 1, 0.0);
+  for (int s = 0; s < kSamples; ++s) {
+    const double phi = 2.0 * std::numbers::pi * s / kSamples, d = table_only.Deviation_m(phi);
+    for (int n = 2; n <= kHighestOrder; ++n) {
+      shape.cos_m[n - 2] += 2.0 / kSamples * d * std::cos(n * phi);
+      shape.sin_m[n - 2] += 2.0 / kSamples * d * std::sin(n * phi);
+    }
   }
   return shape;
 }

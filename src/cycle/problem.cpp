@@ -200,9 +200,6 @@ bool Problem::IsValid(std::string* why) const {
   if (ring.structure.model == ring::RingModel::kElastic && film.dimension != FilmDimension::k2D)
     return validation::Reject(why, "ring: model = \"elastic\" needs [solver] conjunction = \"2d\" (the 1D film has "
                                    "no circumference for the ring to bend along)");
-  if (ring.structure.model == ring::RingModel::kElastic && !bore.table_phi_rad.empty())
-    return validation::Reject(why, "bore: a measured table (file) is not supported with [ring] model = \"elastic\" "
-                                   "yet; give distortion_orders");
   if (!Section("solver", why, [&](std::string* w) { return reynolds.IsValid(w); })) return false;
   if (!cycle.squeeze && !contact.enabled)
     return validation::Reject(why, std::string("solver: ") + kQuasiStaticNeedsContact);

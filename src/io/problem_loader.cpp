@@ -549,9 +549,6 @@ cycle::Problem ParseProblem(std::string_view toml_text, const std::string& file_
     if (p.film.dimension != cycle::FilmDimension::k2D)
       ring.Fail("model", "model = \"elastic\" needs [solver] conjunction = \"2d\" (the 1D film has no "
                          "circumference for the ring to bend along)");
-    if (!p.bore.table_phi_rad.empty())
-      top.Sub("bore").Fail("file", "a measured bore table is not supported with [ring] model = \"elastic\" yet; "
-                                   "give distortion_orders");
   }
 
   // Safety net: the modules' own rules (a rule the loader lacks shows here).

@@ -290,7 +290,7 @@ TEST(ElasticCycle, ElasticRingWithThe1DFilmIsAnInputError) {
   EXPECT_THROW(SimulateCycle(p), InputError);
 }
 
-TEST(ElasticCycle, BoreTableIsRejectedAndOrdersMapByIndex) {
+TEST(ElasticCycle, BoreOrdersMapByIndexAndATableGivesItsLowOrders) {
   BoreSpec bore;
   bore.orders = {4, 2};
   bore.cos_m = {1e-6, 2e-6};
@@ -301,8 +301,22 @@ TEST(ElasticCycle, BoreTableIsRejectedAndOrdersMapByIndex) {
   EXPECT_EQ(shape.cos_m[2], 1e-6);
   EXPECT_EQ(shape.sin_m[2], 0.5e-6);
   for (double phi : {0.0, 0.7, 2.1, 4.0}) EXPECT_NEAR(shape.Deviation_m(phi), bore.Deviation_m(phi), 1e-18);
-  bore.table_phi_rad = {0.0, 3.0};
-  bore.table_deviation_m = {0.0, 1e-6};
+  // A measured table of 2 µm cos 2φ (72 points) added to those orders: the
+  // ring's shape gains a_2 = 2 µm less the linear interpolation's loss,
+  // (sin(πn/72)/(πn/72))² − 1 ≈ −0.25 % at n = 2, and nothing of order 3.
+  for (int k = 0; k < 72; ++k) {
+    bore.table_phi_rad.push_back(2.0 * M_PI * k / 72);
+    bore.table_deviation_m.push_back(2e-6 * std::cos(2.0 * bore.table_phi_rad.back()));
+  }
+  const ring::BoreShape with_table = RingBoreShape(bore);
+  ASSERT_EQ(with_table.cos_m.size(), 7u);
+  const double x = M_PI * 2 / 72, sinc2 = std::pow(std::sin(x) / x, 2);
+  EXPECT_NEAR(with_table.cos_m[0], 2e-6 + 2e-6 * sinc2, 1e-12);
+  EXPECT_NEAR(with_table.cos_m[1], 0.0, 1e-12);
+  EXPECT_NEAR(with_table.cos_m[2], 1e-6, 1e-12);
+  bore.orders = {1};
+  bore.cos_m = {1e-6};
+  bore.sin_m = {0.0};
   EXPECT_THROW(RingBoreShape(bore), InputError);
 }
 

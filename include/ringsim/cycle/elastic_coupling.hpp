@@ -24,7 +24,9 @@
 namespace ringsim::cycle {
 
 /// cycle::BoreSpec (orders n with a_n, b_n) → ring::BoreShape (a_n, b_n at
-/// index n − 2). Throws ringsim::InputError for a measured bore table.
+/// index n − 2), plus a measured table's orders 2..8 (its Fourier
+/// coefficients; the film's Δ(φ) takes the table itself). Throws
+/// ringsim::InputError for an order below 2.
 ring::BoreShape RingBoreShape(const BoreSpec& bore);
 
 /// The oil at rest before the first step under an elastic ring that starts
@@ -62,7 +64,7 @@ struct CouplingSummary {
 
 /// The ring of a problem with model = "elastic" and a 2D film; it keeps the
 /// ring's time-stepping state between crank steps. Throws InputError for a
-/// 1D film or a bore table.
+/// 1D film.
 class ElasticCoupling {
  public:
   /// `model` must outlive this object; `dt_s` is the crank step's time [s].
