@@ -246,11 +246,13 @@ reynolds::FilmLoadResult SolveFilmWithLoad2D(const ConjunctionModel& model, cons
 }
 
 double AsperityLoad2D(const ConjunctionModel& model, const ConjunctionCondition& c, double h_min_m,
-                      double interference_m, double* slope_N_per_m2, std::vector<double>* column_N_per_m) {
+                      double interference_m, double* slope_N_per_m2, std::vector<double>* column_N_per_m,
+                      std::vector<double>* column_slope_N_per_m2) {
   const std::span<const double> offset = Offsets(model, c);
   const std::span<const double> twist = Twists(model, c);
   double asperity = 0.0, asperity_slope = 0.0;
   if (column_N_per_m) column_N_per_m->assign(model.grid2d().nphi(), 0.0);
+  if (column_slope_N_per_m2) column_slope_N_per_m2->assign(model.grid2d().nphi(), 0.0);
   const auto& asp = model.asperity();
   const auto& x = model.grid();
   const int nx = x.nodes();
@@ -277,12 +279,26 @@ double AsperityLoad2D(const ConjunctionModel& model, const ConjunctionCondition&
       model.face_asperity_load().Evaluate(base, &a, &da);
     }
     if (column_N_per_m) (*column_N_per_m)[j] = a;
+    if (column_slope_N_per_m2) (*column_slope_N_per_m2)[j] = da;
     asperity += a;
     asperity_slope += da;
   }
   const double columns = static_cast<double>(model.ring_columns().size());
   *slope_N_per_m2 = asperity_slope / columns;
   return asperity / columns;
+}
+
+bool ColumnStiffness2D(const ConjunctionModel& model, const ConjunctionCondition& c, double h_min_m,
+                       const ConjunctionWorkspace& ws, std::vector<double>& k) {
+  if (Jfo(model) || model.reynolds2d_options().method != reynolds::Method2D::kActiveSet || !ws.reynolds2d.warm)
+    return false;
+  thread_local std::vector<double> film, asperity;
+  if (!reynolds::ColumnLoadSensitivity2D(model.grid2d(), ws.reynolds2d, film)) return false;
+  double slope;
+  AsperityLoad2D(model, c, h_min_m, ws.asperity_interference_m, &slope, nullptr, &asperity);
+  k.assign(film.size(), 0.0);
+  for (int j : model.ring_columns()) k[j] = std::max(0.0, -(film[j] + asperity[j]));
+  return true;
 }
 
 ConjunctionOutputs EvaluateConjunctionOutputs2D(const ConjunctionModel& model, const ConjunctionCondition& c,

@@ -41,7 +41,19 @@ reynolds::FilmLoadResult SolveFilmWithLoad2D(const ConjunctionModel& model, cons
 /// interference δ [N/m], its slope d/dh_m in *slope; per column in
 /// *column_N_per_m when given (size n_phi, 0 in the gap).
 double AsperityLoad2D(const ConjunctionModel& model, const ConjunctionCondition& c, double h_min_m,
-                      double interference_m, double* slope_N_per_m2, std::vector<double>* column_N_per_m);
+                      double interference_m, double* slope_N_per_m2, std::vector<double>* column_N_per_m,
+                      std::vector<double>* column_slope_N_per_m2 = nullptr);
+
+/// The film's stiffness per column, k_j = −d(W_h + W_a)_j/dh_m for a uniform
+/// shift of the film [N/m²] (size n_phi, 0 in the gap), of the solve in `ws`
+/// at h_m: the film part from the dp/dh_m that the slope of that solve left
+/// (LoadSensitivity2D, the converged active set; the last solve must have
+/// been SolveConjunctionLoads2D with want_slope), the asperity part from the
+/// face table at the workspace's interference. False (k untouched) where no
+/// such linearisation exists (SOR, JFO): the caller then differences two
+/// film solves.
+bool ColumnStiffness2D(const ConjunctionModel& model, const ConjunctionCondition& c, double h_min_m,
+                       const ConjunctionWorkspace& ws, std::vector<double>& k);
 
 /// Outputs of the last 2D solve, column by column through EvaluateSliceOutputs.
 ConjunctionOutputs EvaluateConjunctionOutputs2D(const ConjunctionModel& model, const ConjunctionCondition& c,

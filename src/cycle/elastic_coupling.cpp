@@ -66,6 +66,14 @@ constexpr int kModalHalvings = 4;
 // that the Jacobian holds over the step: the next updates take it whole.
 constexpr double kModelAgreement = 0.25;
 
+// A diagonal Newton update that moves no column's film h_m + Δ_j by more
+// than this fraction of itself is taken whole from the first update of a
+// crank step (the relaxation guards the large moves, where the film's
+// loads are far from linear in h): with Δ extrapolated from the last two
+// steps the first mismatch is a few nm on a micron of film, and the
+// relaxed first update alone cost a third balance per step.
+constexpr double kLinearMove = 0.05;
+
 /// The relaxation of the next diagonal Newton update after one that took
 /// `fraction` of its step from mismatch `before` to `after`: 1 when the
 /// linear model predicted `after` (a relaxed iteration on an exact Jacobian
@@ -248,6 +256,9 @@ void ElasticCoupling::NewtonDirection(const std::vector<double>& stiffness, doub
   // The radial balance's answer to it: δh_m = −Σkδ/Σk (the same linear
   // film), so that the next balance starts next to its root.
   dh_direction_ = k_sum > 0.0 ? -t * k.dot(delta) / k_sum : 0.0;
+  relative_move_ = 0.0;
+  for (int r = 0; r < n; ++r)
+    relative_move_ = std::max(relative_move_, t * std::abs(delta(r)) / (h_min_m + offset_[ring_cols_[r]]));
 }
 
 double ElasticCoupling::StepAlong(double fraction) {
@@ -410,6 +421,15 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
   // into a state its solver does not converge from, the step is done again
   // from its start with the relaxed updates alone.
   const auto& spec = model_.problem().ring.structure;
+  if (extrapolate_) {
+    // The first coupling of a crank step starts from Δ extrapolated along
+    // the last two accepted steps (their change is smooth at a fraction of
+    // a degree), not from the last Δ: it saves about one balance per step.
+    extrapolate_ = false;
+    for (std::size_t j = 0; j < offset_.size(); ++j)
+      offset_[j] = std::max(0.0, 2.0 * committed_offset_[j] - previous_offset_[j]);
+    ShiftToMinimumZero(ring_cols_, offset_);
+  }
   const std::vector<double> entry_offset = offset_;
   CouplingSummary s = StepInPlaneOnce(c, applied, h_guess_m, ws, /*trust=*/true);
   if (s.converged || !(spec.coupling_relaxation < 1.0)) return s;
@@ -445,7 +465,7 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
   // and saved no time in BM_CycleElastic2D.
   double relaxation = spec.coupling_relaxation;
   int halvings = 0;
-  bool modal = false, retake_jacobian = false;
+  bool modal = false, retake_jacobian = false, halved = false;
   double probe_scale = kModalProbe;
   Eigen::VectorXd zeta_base, zeta_step, zeta;
   double h = h_guess_m;
@@ -493,6 +513,7 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
     if (s.change_m >= accepted_change && !retake_jacobian) {
       if (halvings < kMaxHalvings) {
         ++halvings;
+        halved = true;
         relaxation = spec.coupling_relaxation;
         fraction *= 0.5;
         h = accepted_h;
@@ -554,16 +575,24 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
       OffsetFromModes(zeta);
       continue;
     }
-    // Film stiffness per column, −dW_j/dh_m, for a uniform shift of the film
+    // Film stiffness per column, −dW_j/dh_m, for a uniform shift of the film:
+    // from the linearisation the balance's last solve left (its slope's
+    // dp/dh_m, no film solve); else (SOR, JFO) by a forward difference
     // (one more solve; the next radial balance overwrites the workspace).
-    for (std::size_t j = 0; j < loads.size(); ++j) loads[j] = ws.column_load_N_per_m[j] + ws.column_asperity_N_per_m[j];
-    const double dh = 1e-3 * h;
-    const ConjunctionLoads shifted = SolveConjunctionLoads(model_, c, h + dh, false, ws);
-    s.reynolds_solves += shifted.solves;
-    for (std::size_t j = 0; j < loads.size(); ++j)
-      stiffness[j] = std::max(0.0, (loads[j] - ws.column_load_N_per_m[j] - ws.column_asperity_N_per_m[j]) / dh);
+    if (!ColumnStiffness2D(model_, c, h, ws, stiffness)) {
+      for (std::size_t j = 0; j < loads.size(); ++j)
+        loads[j] = ws.column_load_N_per_m[j] + ws.column_asperity_N_per_m[j];
+      const double dh = 1e-3 * h;
+      const ConjunctionLoads shifted = SolveConjunctionLoads(model_, c, h + dh, false, ws);
+      s.reynolds_solves += shifted.solves;
+      for (std::size_t j = 0; j < loads.size(); ++j)
+        stiffness[j] = std::max(0.0, (loads[j] - ws.column_load_N_per_m[j] - ws.column_asperity_N_per_m[j]) / dh);
+    }
     NewtonDirection(stiffness, h);
-    fraction = relaxation;
+    // A step that moves no column's film by more than kLinearMove of itself
+    // stays where the film's loads are close to linear in h: taken whole
+    // (until the first halving of this crank step shows the Jacobian off).
+    fraction = trust && !halved && relative_move_ <= kLinearMove ? 1.0 : relaxation;
     h = std::clamp(h + StepAlong(fraction), 0.5 * h, 2.0 * h);
   }
   // The accepted state: Δ in use, and the ring's answer to its loads.
@@ -581,6 +610,12 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
 
 void ElasticCoupling::Commit() {
   rws_.Commit();
+  // The next crank step's Δ is extrapolated from this one and the last
+  // (StepInPlane) once two steps are committed.
+  extrapolate_ = committed_steps_ > 0;
+  previous_offset_.swap(committed_offset_);
+  committed_offset_ = offset_;
+  ++committed_steps_;
   started_ = true;
 }
 

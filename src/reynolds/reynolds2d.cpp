@@ -474,4 +474,21 @@ void ExtractColumn(const Grid2D& g, const Reynolds2DWorkspace& ws, int j, Reynol
   std::copy_n(s.couette_x.begin() + j * (nx - 1), nx - 1, col.couette_face.begin());
 }
 
+bool ColumnLoadSensitivity2D(const Grid2D& g, const Reynolds2DWorkspace& ws, std::vector<double>& dw_dh) {
+  if (!ws.warm || !ws.impl || ws.impl->nx != g.nx() || ws.impl->nphi != g.nphi()) return false;
+  const Impl& s = *ws.impl;
+  const int nu = static_cast<int>(s.node_of.size());
+  if (s.step.size() != nu) return false;
+  // s.step holds dp/dh_m of LoadSensitivity2D; interior x-nodes have
+  // trapezoid weight 1 (the x-boundary pressures are fixed).
+  dw_dh.assign(g.nphi(), 0.0);
+  const int nx = g.nx();
+  for (int r = 0; r < nu; ++r) {
+    const int node = s.node_of[r];
+    if (!ws.cavitated[node]) dw_dh[node / nx] += s.step[r];
+  }
+  for (double& d : dw_dh) d *= g.x.dx_m;
+  return true;
+}
+
 }  // namespace ringsim::reynolds

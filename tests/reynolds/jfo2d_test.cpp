@@ -642,5 +642,39 @@ TEST(Jfo2D, DimpledCellDiffersFromSwiftStieberAndConverges) {
   EXPECT_LT(std::abs(w[2] / extrapolated - 1.0), 0.02);
 }
 
+TEST(Reynolds2D, ColumnLoadSensitivitiesSplitTheTotalAndMatchFiniteDifferences) {
+  // The elastic coupling's film stiffness per column (ColumnStiffness2D)
+  // reads the dp/dh_m that LoadSensitivity2D leaves: its column sums must
+  // add up to that total and match each column's load difference.
+  const auto oil = PiezoviscousOil();
+  RingGap gap;
+  gap.width_m = 0.2e-3;
+  const Grid2D g(kWidth, 81, kRadius, 36, gap);
+  const auto prof = Profile(g.x);
+  const auto shape = FourierShape({0.0, 0.0, 0.2 * kHm}, {});
+  for (auto solver : {LinearSolver2D::kDirect, LinearSolver2D::kLineBicgstab}) {
+    const auto h = ComposeFilm(g, prof, kHm, shape);
+    Reynolds2DWorkspace ws;
+    std::vector<double> columns;
+    EXPECT_FALSE(ColumnLoadSensitivity2D(g, ws, columns));  // no solve yet
+    ASSERT_TRUE(SolveReynolds2D(g, oil, Options2D(solver), Film2D(h), ws).converged);
+    const double total = LoadSensitivity2D(g, Options2D(solver), Film2D(h), ws);
+    ASSERT_TRUE(ColumnLoadSensitivity2D(g, ws, columns));
+    ASSERT_EQ(static_cast<int>(columns.size()), g.nphi());
+    double sum = 0.0;
+    for (double d : columns) sum += d;
+    EXPECT_REL_NEAR(sum * g.dy_m, total, 1e-12);
+    const auto w0 = LoadPerLength(g, ws, 0.0);
+    const double dh = 1e-4 * kHm;
+    const auto h1 = ComposeFilm(g, prof, kHm + dh, shape);
+    Reynolds2DWorkspace w1ws;
+    ASSERT_TRUE(SolveReynolds2D(g, oil, Options2D(solver), Film2D(h1), w1ws).converged);
+    const auto w1 = LoadPerLength(g, w1ws, 0.0);
+    double largest = 0.0;
+    for (double d : columns) largest = std::max(largest, std::abs(d));
+    for (int j = 0; j < g.nphi(); ++j) EXPECT_NEAR(columns[j], (w1[j] - w0[j]) / dh, 0.02 * largest) << "column " << j;
+  }
+}
+
 }  // namespace
 }  // namespace ringsim::reynolds

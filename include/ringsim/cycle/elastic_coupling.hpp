@@ -111,12 +111,19 @@ class ElasticCoupling {
   ring::ElasticRing ring_;
   ring::RingWorkspace rws_;
   bool started_ = false;       ///< a state has been committed
+  /// Accepted Δ of the last two committed steps [m]; the next StepInPlane
+  /// starts from their linear extrapolation when extrapolate_ is set.
+  std::vector<double> committed_offset_, previous_offset_;
+  int committed_steps_ = 0;
+  bool extrapolate_ = false;
   double face_to_axis_;        ///< (D/2)/R: load per face length → per neutral-axis length
   std::vector<int> ring_cols_;
   std::vector<double> bore_m_;     ///< R_b − R_0 at every column [m]
   std::vector<double> offset_;     ///< Δ in use [m]
   std::vector<double> target_;     ///< Δ' = bore − w shifted [m]
   std::vector<double> base_offset_, direction_;  ///< the line search's start and Newton step [m]
+  /// Largest |δ_j| / (h_m + Δ_j) of direction_ over the ring's columns [-].
+  double relative_move_ = 0.0;
   double dh_direction_ = 0.0;  ///< δh_m = −Σkδ/Σk of the linearised balance for direction_ [m]
   Eigen::VectorXd q_r_, empty_;    ///< net radial load per neutral-axis length [N/m]
   Eigen::MatrixXd w_ring_;         ///< in-plane mode shapes w at the ring's columns

@@ -128,4 +128,11 @@ std::vector<double> LoadPerLength(const Grid2D& grid, const Reynolds2DWorkspace&
 /// Total film load Σ_j w_j · R dφ [N].
 double TotalLoad(const Grid2D& grid, const Reynolds2DWorkspace& ws, double p_ref_Pa);
 
+/// dW_j/dh_m per unit circumferential length of every column j [N/m²] from
+/// the dp/dh_m that the last LoadSensitivity2D left in `ws` (call it on
+/// the workspace of that solve, before any other solve): the split of its
+/// total by column, without a further linear solve. False (dw_dh untouched)
+/// without such a state.
+bool ColumnLoadSensitivity2D(const Grid2D& grid, const Reynolds2DWorkspace& ws, std::vector<double>& dw_dh);
+
 }  // namespace ringsim::reynolds
