@@ -69,9 +69,9 @@ constexpr double kModelAgreement = 0.25;
 // A diagonal Newton update that moves no column's film h_m + Δ_j by more
 // than this fraction of itself is taken whole from the first update of a
 // crank step (the relaxation guards the large moves, where the film's
-// loads are far from linear in h): with Δ extrapolated from the last two
-// steps the first mismatch is a few nm on a micron of film, and the
-// relaxed first update alone cost a third balance per step.
+// loads are far from linear in h): the relaxed first update made most
+// crank steps take three balances (BM_CycleElastic2D/40/48/20: 3.03
+// balances per step with it, 2.09 without; docs/theory.md).
 constexpr double kLinearMove = 0.05;
 
 /// The relaxation of the next diagonal Newton update after one that took
@@ -424,7 +424,8 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
   if (extrapolate_) {
     // The first coupling of a crank step starts from Δ extrapolated along
     // the last two accepted steps (their change is smooth at a fraction of
-    // a degree), not from the last Δ: it saves about one balance per step.
+    // a degree), not from the last Δ: a smaller first mismatch, whose
+    // update kLinearMove then lets through whole.
     extrapolate_ = false;
     for (std::size_t j = 0; j < offset_.size(); ++j)
       offset_[j] = std::max(0.0, 2.0 * committed_offset_[j] - previous_offset_[j]);
