@@ -38,8 +38,8 @@ class ModalBasis {
   /// rigid-body modes when `keep_rigid`), sampled at `columns_rad` (angles
   /// from the gap centre, strictly increasing, within one turn).
   /// Throws std::invalid_argument for counts beyond the model or bad columns.
-  /// With `static_correction`, residual shapes of the in-plane modes not
-  /// kept are appended to the in-plane family (see above).
+  /// With `static_correction`, the residual shapes of each coupled family's
+  /// modes not kept follow its kept modes (see above).
   ModalBasis(const RingModes& modes, int in_plane, int out_of_plane, std::vector<double> columns_rad,
              bool keep_rigid = false, bool static_correction = false);
 
