@@ -529,6 +529,10 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
       std::ostringstream os;
       os << "elastic coupling did not converge in " << s.iterations << " iterations: max |change of Delta| = "
          << s.change_m << " m > tolerance " << spec.coupling_tolerance_m << " m";
+      if (ring_.basis().residual_shapes() > 0 && w_ring_.cols() + 1 > static_cast<Eigen::Index>(ring_cols_.size()))
+        os << " (the " << w_ring_.cols() << " in-plane modes and residual shapes of the static correction outnumber "
+           << "the ring's " << ring_cols_.size() << " film columns: give more [solver] phi_nodes, or [ring.structure] "
+           << "static_correction = false; docs/reliability.md)";
       s.message = os.str();
       return s;
     }
