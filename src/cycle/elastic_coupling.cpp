@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "conjunction2d.hpp"
+#include "coupling_gmres.hpp"
 #include "ringsim/common/input_error.hpp"
 #include "ringsim/ring/section_properties.hpp"
 
@@ -76,6 +77,19 @@ constexpr int kDiagonalHalvings = 3;
 constexpr double kModalProbe = 1e-4;
 constexpr double kSmallestModalProbe = 1e-7;
 constexpr int kModalHalvings = 4;
+
+// The Jacobian-free Newton step (KrylovDirection) that takes over from the
+// diagonal Newton when it stalls, before the modal Newton: GMRES to this
+// relative residual (an inexact Newton step: the diagonal Newton stalls a
+// few times the coupling tolerance from the root, so two digits finish it)
+// or at most this many products (radial balances).
+constexpr double kKrylovTolerance = 1e-2;
+constexpr int kKrylovMaxProducts = 24;
+// A Krylov step that gives no descent after this many halvings hands over
+// to the modal Newton: where the exact step's linear model fails that badly
+// (mismatches of tens of µm on a coarse film, tests/cycle/twist_test.cpp),
+// backtracking along it took most of a crank step's coupling iterations.
+constexpr int kKrylovHalvings = 1;
 
 // An update that took the fraction f of the Newton step from a mismatch m
 // and left m' within kModelAgreement of the linear model's (1 − f) m shows
@@ -231,19 +245,14 @@ void ElasticCoupling::Deflect() {
   ShiftToMinimumZero(ring_cols_, target_);
 }
 
-void ElasticCoupling::NewtonDirection(const std::vector<double>& stiffness, double h_min_m) {
+Eigen::VectorXd ElasticCoupling::DiagonalNewtonSolve(const Eigen::VectorXd& k, const Eigen::VectorXd& residual) const {
   // F(Δ) = Δ − Δ'(Δ) = 0 on the ring's columns. Linearised: a change δ of Δ
   // moves the column loads by −k (δ + δh_m) with δh_m = −Σkδ/Σk (the radial
   // balance), the ring's loads by s (I − 1ℓᵀ/Σℓ) K (I − 1kᵀ/Σk) δ, and w by
   // W diag(c) Wᵀ diag(ℓ) times that (c: the step's modal compliance). So
   // F' = I + W A with A = diag(c) Wᵀ diag(ℓ) s (I − 1ℓᵀ/Σℓ) K (I − 1kᵀ/Σk),
   // of rank m (the kept in-plane modes): Woodbury, an m × m solve.
-  const int n = static_cast<int>(ring_cols_.size()), m = static_cast<int>(w_ring_.cols());
-  Eigen::VectorXd residual(n), k(n);
-  for (int r = 0; r < n; ++r) {
-    residual(r) = target_[ring_cols_[r]] - offset_[ring_cols_[r]];
-    k(r) = stiffness[ring_cols_[r]];
-  }
+  const int m = static_cast<int>(w_ring_.cols());
   Eigen::VectorXd delta = residual;
   const double k_sum = k.sum();
   if (m > 0 && k_sum > 0.0) {
@@ -264,6 +273,11 @@ void ElasticCoupling::NewtonDirection(const std::vector<double>& stiffness, doub
     const Eigen::VectorXd y = small.partialPivLu().solve(A * residual);
     delta -= w_ring_ * y;
   }
+  return delta;
+}
+
+void ElasticCoupling::SetDirection(const Eigen::VectorXd& delta, const Eigen::VectorXd& k, double h_min_m) {
+  const int n = static_cast<int>(ring_cols_.size());
   // Trust region: the film loads are strongly nonlinear in h (∝ 1/h and
   // steeper in contact), so no column's film h_m + Δ_j may shrink by more
   // than half or grow by more than three times itself in one update; the
@@ -282,10 +296,74 @@ void ElasticCoupling::NewtonDirection(const std::vector<double>& stiffness, doub
   for (int r = 0; r < n; ++r) direction_[ring_cols_[r]] = t * delta(r);
   // The radial balance's answer to it: δh_m = −Σkδ/Σk (the same linear
   // film), so that the next balance starts next to its root.
+  const double k_sum = k.sum();
   dh_direction_ = k_sum > 0.0 ? -t * k.dot(delta) / k_sum : 0.0;
   relative_move_ = 0.0;
   for (int r = 0; r < n; ++r)
     relative_move_ = std::max(relative_move_, t * std::abs(delta(r)) / (h_min_m + offset_[ring_cols_[r]]));
+}
+
+void ElasticCoupling::RingColumns(const std::vector<double>& stiffness, Eigen::VectorXd& k,
+                                  Eigen::VectorXd& mismatch) const {
+  const int n = static_cast<int>(ring_cols_.size());
+  k.resize(n);
+  mismatch.resize(n);
+  for (int r = 0; r < n; ++r) {
+    mismatch(r) = target_[ring_cols_[r]] - offset_[ring_cols_[r]];
+    k(r) = stiffness[ring_cols_[r]];
+  }
+}
+
+void ElasticCoupling::NewtonDirection(const std::vector<double>& stiffness, double h_min_m) {
+  Eigen::VectorXd k, residual;
+  RingColumns(stiffness, k, residual);
+  SetDirection(DiagonalNewtonSolve(k, residual), k, h_min_m);
+}
+
+bool ElasticCoupling::KrylovDirection(ConjunctionCondition& c, double applied, const std::vector<double>& stiffness,
+                                      double h_min_m, ConjunctionWorkspace& ws, CouplingSummary& s) {
+  // Newton on F(Δ) = Δ'(Δ) − Δ with the exact Jacobian's action by forward
+  // differences (each product one radial balance at a probed Δ), solved by
+  // GMRES right-preconditioned with the diagonal film's Newton solve M⁻¹
+  // (DiagonalNewtonSolve): J M⁻¹ u = −F, δ = M⁻¹ u. M misses only the film's
+  // coupling between columns, so J M⁻¹ is close to I and a few products
+  // replace the m of the modal Newton's finite-difference Jacobian.
+  Eigen::VectorXd k, f0;
+  RingColumns(stiffness, k, f0);
+  const int n = static_cast<int>(ring_cols_.size());
+  const std::vector<double> base = offset_, target0 = target_;
+  const double k_sum = k.sum();
+  CouplingSummary probe;
+  auto apply = [&](const Eigen::VectorXd& u, Eigen::VectorXd& ju) {
+    const Eigen::VectorXd d = DiagonalNewtonSolve(k, u);
+    const double reach = d.cwiseAbs().maxCoeff();
+    if (!(reach > 0.0)) {
+      ju.setZero(n);
+      return true;
+    }
+    // The probe moves no column's film by more than kModalProbe h_m.
+    const double eps = kModalProbe * h_min_m / reach;
+    offset_ = base;
+    for (int r = 0; r < n; ++r) offset_[ring_cols_[r]] += eps * d(r);
+    double h = h_min_m + (k_sum > 0.0 ? -eps * k.dot(d) / k_sum : 0.0);
+    h += ShiftToMinimumZero(ring_cols_, offset_);
+    probe.iterations = s.iterations;
+    probe.reynolds_solves = 0;
+    const bool ok = Evaluate(c, applied, h, ws, probe);
+    s.reynolds_solves += probe.reynolds_solves;
+    if (!ok) return false;
+    // Δ' is a function of the film alone (h_m takes up any shift of Δ), so
+    // J d = (Δ'(base + εd) − Δ'(base))/ε − d on the unshifted Δ.
+    ju.resize(n);
+    for (int r = 0; r < n; ++r) ju(r) = (target_[ring_cols_[r]] - target0[ring_cols_[r]]) / eps - d(r);
+    return true;
+  };
+  const GmresResult g = SolveGmres(apply, -f0, kKrylovTolerance, kKrylovMaxProducts);
+  offset_ = base;
+  target_ = target0;
+  if (g.iterations == 0 && g.failed) return false;
+  SetDirection(DiagonalNewtonSolve(k, g.x), k, h_min_m);
+  return true;
 }
 
 double ElasticCoupling::StepAlong(double fraction) {
@@ -502,10 +580,12 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
   // Jacobian can overshoot; a trial whose mismatch is not below the last
   // accepted one is withdrawn and the step halved. When halving cannot
   // reduce it (the diagonal film Jacobian gives no descent: thin films near
-  // firing TDC), the rest of the step is a Newton iteration on the modal
+  // firing TDC), the rest of the step is Newton with the film's Jacobian
+  // exact in its action (KrylovDirection: GMRES on probed balances, a few
+  // per update); should that stall too, a Newton iteration on the modal
   // coordinates, Δ(ζ) = bore − Wζ, with the Jacobian of ζ'(ζ) − ζ by finite
-  // differences (one balance per kept in-plane mode; not counted as
-  // coupling iterations, their solves are in reynolds_solves).
+  // differences (one balance per kept in-plane mode). Probes are not
+  // counted as coupling iterations; their solves are in reynolds_solves.
   double accepted_change = INFINITY, fraction = 0.0, accepted_h = h_guess_m;
   // The diagonal Newton's updates start at coupling_relaxation and go to
   // the full step once one update has done what the linear model predicted
@@ -515,7 +595,7 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
   // and saved no time in BM_CycleElastic2D.
   double relaxation = spec.coupling_relaxation;
   int halvings = 0;
-  bool modal = false, retake_jacobian = false, halved = false;
+  bool modal = false, krylov = false, retake_jacobian = false, halved = false;
   double probe_scale = kModalProbe;
   Eigen::VectorXd zeta_base, zeta_step, zeta;
   double h = h_guess_m;
@@ -537,12 +617,24 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
       return s;
     }
     // The diagonal Newton's step, halved a few times, gives no descent, or
-    // an accepted step gained under 10 %: the modal Newton takes over.
+    // an accepted step gained under 10 %: the Jacobian-free Newton takes
+    // over (KrylovDirection) from the accepted Δ; should it stall as well,
+    // the modal Newton.
+    const bool worse = s.change_m >= accepted_change;
     const bool stuck = !modal && m > 0 &&
-                       ((s.change_m >= accepted_change && halvings >= kDiagonalHalvings) ||
-                        (s.change_m < accepted_change && s.change_m > 0.9 * accepted_change));
-    if (stuck) {
-      if (s.change_m >= accepted_change) offset_ = base_offset_;  // back to the accepted Δ
+                       ((worse && halvings >= (krylov ? kKrylovHalvings : kDiagonalHalvings)) ||
+                        (!worse && s.change_m > 0.9 * accepted_change));
+    if (stuck && !krylov) {
+      krylov = true;
+      if (worse) {  // back to the accepted Δ, evaluated again (accepted: it is the Krylov step's base)
+        offset_ = base_offset_;
+        h = accepted_h;
+        accepted_change = INFINITY;
+        halvings = 0;
+        continue;
+      }  // else this evaluation is accepted below and the Krylov step starts from it
+    } else if (stuck) {
+      if (worse) offset_ = base_offset_;  // back to the accepted Δ
       modal = true;
       accepted_change = INFINITY;
       halvings = 0;
@@ -641,6 +733,19 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
       s.reynolds_solves += shifted.solves;
       for (std::size_t j = 0; j < loads.size(); ++j)
         stiffness[j] = std::max(0.0, (loads[j] - ws.column_load_N_per_m[j] - ws.column_asperity_N_per_m[j]) / dh);
+    }
+    if (krylov) {
+      if (!KrylovDirection(c, applied, stiffness, h, ws, s)) {
+        // Not even one probe balanced: the modal Newton from here.
+        modal = true;
+        accepted_change = INFINITY;
+        zeta = ModesFromOffset();
+        OffsetFromModes(zeta);
+        continue;
+      }
+      fraction = 1.0;  // the trust region (SetDirection) already bounds it
+      h = std::clamp(h + StepAlong(fraction), 0.5 * h, 2.0 * h);
+      continue;
     }
     NewtonDirection(stiffness, h);
     // A step that moves no column's film by more than kLinearMove of itself

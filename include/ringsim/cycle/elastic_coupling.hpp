@@ -9,7 +9,10 @@
 // Δ' = bore − w; Δ is updated by a Newton step on Δ − Δ'(Δ) whose Jacobian
 // takes the film stiffness of each column (its load change under a uniform
 // shift of h_m) as diagonal and the ring's step compliance exactly, until no
-// column's Δ moves more than [ring.structure] coupling_tolerance_nm.
+// column's Δ moves more than [ring.structure] coupling_tolerance_nm. Where
+// that Newton stalls (the film's coupling between columns matters: thin
+// films near firing TDC), GMRES preconditioned by it finds the exact Newton
+// step from a few probed balances (Jacobian-free Newton–Krylov).
 #include <span>
 #include <string>
 #include <vector>
@@ -117,6 +120,20 @@ class ElasticCoupling {
   Eigen::VectorXd ModesFromOffset() const;
   /// The Newton step from Δ (offsets()) into direction_, from base_offset_.
   void NewtonDirection(const std::vector<double>& stiffness, double h_min_m);
+  /// The Newton step with the film's Jacobian exact in its action (GMRES
+  /// on probed radial balances, preconditioned by DiagonalNewtonSolve), as
+  /// NewtonDirection from the evaluated state in `ws` (left at a probe's
+  /// film); false when a probe's balance fails before any product.
+  bool KrylovDirection(ConjunctionCondition& c, double applied_N_per_m, const std::vector<double>& stiffness,
+                       double h_min_m, ConjunctionWorkspace& ws, CouplingSummary& s);
+  /// The diagonal-film Newton's linear solve: δ with (I + W A) δ = residual
+  /// on the ring's columns (k: their film stiffness).
+  Eigen::VectorXd DiagonalNewtonSolve(const Eigen::VectorXd& k, const Eigen::VectorXd& residual) const;
+  /// δ (ring's columns) → direction_, dh_direction_, relative_move_ and
+  /// base_offset_ = Δ, within the trust region.
+  void SetDirection(const Eigen::VectorXd& delta, const Eigen::VectorXd& k, double h_min_m);
+  /// The ring's columns' stiffness k and mismatch Δ' − Δ.
+  void RingColumns(const std::vector<double>& stiffness, Eigen::VectorXd& k, Eigen::VectorXd& mismatch) const;
   /// Δ = base_offset_ + fraction · direction_, shifted to min 0; returns
   /// the change of h_m the linearised balance predicts for it (the start of
   /// the next radial balance) [m].
