@@ -78,6 +78,14 @@ constexpr double kModalProbe = 1e-4;
 constexpr double kSmallestModalProbe = 1e-7;
 constexpr int kModalHalvings = 4;
 
+// A one-solve evaluation (EvaluateOneSolve) whose load is off by more than
+// this fraction of the applied load is not used: the radial balance's own
+// iteration (bracket, step limits) takes over from that solve's Newton step
+// on h_m. 1e-2 took 13 % more solves per step on 4° steps
+// (ElasticStart.TwentyModesFiredCycleIsPeriodicAndBalanced) and 1e-4 lost
+// most of the gain at 0.5° (BM_CycleElastic2D).
+constexpr double kOneSolveResidual = 1e-3;
+
 // The Jacobian-free Newton step (KrylovDirection) that takes over from the
 // diagonal Newton when it stalls, before the modal Newton: GMRES to this
 // relative residual (an inexact Newton step: the diagonal Newton stalls a
@@ -149,6 +157,8 @@ ElasticCoupling::ElasticCoupling(const ConjunctionModel& model, double dt_s)
   const Problem& p = model.problem();
   face_to_axis_ = 0.5 * p.engine.bore_m / ring_.model().section.radius_m;
   ring_cols_ = model.ring_columns();
+  one_solve_ = p.reynolds.cavitation != reynolds::Cavitation::kJfo &&
+               model.reynolds2d_options().method == reynolds::Method2D::kActiveSet;
   const auto& phi = model.grid2d().phi_rad;
   const int nphi = model.grid2d().nphi();
   bore_m_.resize(nphi);
@@ -245,6 +255,11 @@ void ElasticCoupling::Deflect() {
   ShiftToMinimumZero(ring_cols_, target_);
 }
 
+double ElasticCoupling::ModalCompliance(int j) const {
+  const double w = ring_.basis().omega_rad_s()(j);
+  return started_ ? ring_.integrator().compliance()(j) : (w > 0.0 ? 1.0 / (w * w) : 0.0);
+}
+
 Eigen::VectorXd ElasticCoupling::DiagonalNewtonSolve(const Eigen::VectorXd& k, const Eigen::VectorXd& residual) const {
   // F(Δ) = Δ − Δ'(Δ) = 0 on the ring's columns. Linearised: a change δ of Δ
   // moves the column loads by −k (δ + δh_m) with δh_m = −Σkδ/Σk (the radial
@@ -256,12 +271,8 @@ Eigen::VectorXd ElasticCoupling::DiagonalNewtonSolve(const Eigen::VectorXd& k, c
   Eigen::VectorXd delta = residual;
   const double k_sum = k.sum();
   if (m > 0 && k_sum > 0.0) {
-    const auto& basis = ring_.basis();
     Eigen::VectorXd c(m);
-    for (int j = 0; j < m; ++j) {
-      const double w = basis.omega_rad_s()(j);
-      c(j) = started_ ? ring_.integrator().compliance()(j) : (w > 0.0 ? 1.0 / (w * w) : 0.0);
-    }
+    for (int j = 0; j < m; ++j) c(j) = ModalCompliance(j);
     Eigen::MatrixXd A = w_ring_.transpose() * length_ring_.asDiagonal();  // m × n
     const Eigen::VectorXd a1 = A.rowwise().sum();
     A -= a1 * length_ring_.transpose() / length_ring_.sum();
@@ -276,7 +287,8 @@ Eigen::VectorXd ElasticCoupling::DiagonalNewtonSolve(const Eigen::VectorXd& k, c
   return delta;
 }
 
-void ElasticCoupling::SetDirection(const Eigen::VectorXd& delta, const Eigen::VectorXd& k, double h_min_m) {
+void ElasticCoupling::SetDirection(const Eigen::VectorXd& delta, const Eigen::VectorXd& k, double h_min_m,
+                                   double dh_load_m) {
   const int n = static_cast<int>(ring_cols_.size());
   // Trust region: the film loads are strongly nonlinear in h (∝ 1/h and
   // steeper in contact), so no column's film h_m + Δ_j may shrink by more
@@ -298,6 +310,9 @@ void ElasticCoupling::SetDirection(const Eigen::VectorXd& delta, const Eigen::Ve
   // film), so that the next balance starts next to its root.
   const double k_sum = k.sum();
   dh_direction_ = k_sum > 0.0 ? -t * k.dot(delta) / k_sum : 0.0;
+  // The load's Newton step on h_m is exact (a scalar, its slope the
+  // film's): whole at any fraction of the Δ step (StepAlong).
+  dh_load_ = k_sum > 0.0 ? dh_load_m : 0.0;
   relative_move_ = 0.0;
   for (int r = 0; r < n; ++r)
     relative_move_ = std::max(relative_move_, t * std::abs(delta(r)) / (h_min_m + offset_[ring_cols_[r]]));
@@ -314,10 +329,28 @@ void ElasticCoupling::RingColumns(const std::vector<double>& stiffness, Eigen::V
   }
 }
 
-void ElasticCoupling::NewtonDirection(const std::vector<double>& stiffness, double h_min_m) {
+void ElasticCoupling::NewtonDirection(const std::vector<double>& stiffness, double h_min_m,
+                                      double load_residual_N_per_m) {
   Eigen::VectorXd k, residual;
   RingColumns(stiffness, k, residual);
-  SetDirection(DiagonalNewtonSolve(k, residual), k, h_min_m);
+  // A film that carries R more than the applied load (a one-solve
+  // evaluation, EvaluateOneSolve) also moves h_m by δh_R = n R/Σk, the
+  // balance's Newton step; its load change −k δh_R, less its mean, bends
+  // the ring by δw_R, which the Δ step takes as known: (I + W A) δ = F − δw_R.
+  const double k_sum = k.sum();
+  const int m = static_cast<int>(w_ring_.cols());
+  double dh_load = 0.0;
+  if (load_residual_N_per_m != 0.0 && k_sum > 0.0) {
+    dh_load = static_cast<double>(k.size()) * load_residual_N_per_m / k_sum;
+    if (m > 0) {
+      const double k_mean = length_ring_.dot(k) / length_ring_.sum();
+      const Eigen::VectorXd dq = face_to_axis_ * (k.array() - k_mean).matrix() * dh_load;
+      Eigen::VectorXd zeta = w_ring_.transpose() * length_ring_.cwiseProduct(dq);
+      for (int j = 0; j < m; ++j) zeta(j) *= ModalCompliance(j);
+      residual += w_ring_ * zeta;  // F − δw_R (Δ' = bore − w)
+    }
+  }
+  SetDirection(DiagonalNewtonSolve(k, residual), k, h_min_m, dh_load);
 }
 
 bool ElasticCoupling::KrylovDirection(ConjunctionCondition& c, double applied, const std::vector<double>& stiffness,
@@ -369,15 +402,51 @@ bool ElasticCoupling::KrylovDirection(ConjunctionCondition& c, double applied, c
 double ElasticCoupling::StepAlong(double fraction) {
   for (std::size_t j = 0; j < offset_.size(); ++j) offset_[j] = base_offset_[j] + fraction * direction_[j];
   // The film is h_m + Δ: the shift of Δ to min 0 moves h_m up by as much.
-  return fraction * dh_direction_ + ShiftToMinimumZero(ring_cols_, offset_);
+  return dh_load_ + fraction * dh_direction_ + ShiftToMinimumZero(ring_cols_, offset_);
+}
+
+bool ElasticCoupling::EvaluateOneSolve(const ConjunctionCondition& c, double applied, double& h,
+                                       ConjunctionWorkspace& ws, CouplingSummary& s) {
+  const CycleOptions& opt = model_.problem().cycle;
+  if (!(h > opt.min_film_m * (1.0 + 1e-6) && h < opt.max_film_m)) return false;  // the balance's bounds: its own logic
+  BalanceSummary b;
+  ws.asperity_interference_m = 0.0;
+  try {
+    b.loads = SolveConjunctionLoads(model_, c, h, /*want_slope=*/true, ws);
+  } catch (const SolverError&) {
+    ++s.reynolds_solves;
+    return false;  // the radial balance retries from a cold start
+  }
+  b.reynolds_solves = b.loads.solves;
+  const double residual = b.loads.film_N_per_m + b.loads.asperity_N_per_m - applied;
+  b.relative_residual = std::abs(residual) / applied;
+  s.reynolds_solves += b.reynolds_solves;  // taken back below when used (Evaluate adds the balance's)
+  if (!b.loads.reynolds.converged || !std::isfinite(b.relative_residual) || !std::isfinite(b.loads.reynolds.change))
+    return false;
+  if (!(b.relative_residual <= kOneSolveResidual)) {
+    // Too far from the balance for the coupling's Newton step: the radial
+    // balance takes over, from this solve's Newton step on h_m (in ln h_m,
+    // at most a factor 4, as the balance's own).
+    const double slope = b.loads.slope_N_per_m2;
+    if (slope < 0.0 && std::isfinite(slope))
+      h *= std::exp(std::clamp(-residual / (h * slope), -std::log(4.0), std::log(4.0)));
+    return false;
+  }
+  s.reynolds_solves -= b.reynolds_solves;
+  b.h_min_m = h;
+  b.iterations = 1;
+  b.converged = b.relative_residual <= opt.load_tolerance;
+  s.balance = b;
+  return true;
 }
 
 bool ElasticCoupling::Evaluate(ConjunctionCondition& c, double applied, double& h, ConjunctionWorkspace& ws,
-                               CouplingSummary& s) {
+                               CouplingSummary& s, bool one_solve) {
   c.column_offset_m = offset_;
-  s.balance = SolveRadialBalance(model_, c, applied, h, ws);
+  const bool one = one_solve && one_solve_ && EvaluateOneSolve(c, applied, h, ws, s);
+  if (!one) s.balance = SolveRadialBalance(model_, c, applied, h, ws);
   s.reynolds_solves += s.balance.reynolds_solves;
-  if (!s.balance.converged) {
+  if (!one && !s.balance.converged) {
     std::ostringstream os;
     os << "elastic coupling iteration " << s.iterations << ": " << s.balance.message;
     s.message = os.str();
@@ -600,8 +669,12 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
   Eigen::VectorXd zeta_base, zeta_step, zeta;
   double h = h_guess_m;
   for (s.iterations = 1;; ++s.iterations) {
-    if (!Evaluate(c, applied, h, ws, s)) return s;
-    if (s.change_m <= spec.coupling_tolerance_m) {
+    // The diagonal Newton's evaluations solve the film once (the load's
+    // residual goes into its next step); the Krylov and modal Newtons'
+    // take the radial balance, as their probes do.
+    if (!Evaluate(c, applied, h, ws, s, /*one_solve=*/!krylov && !modal)) return s;
+    const bool within = s.change_m <= spec.coupling_tolerance_m;
+    if (within && s.balance.converged) {
       s.converged = true;
       break;
     }
@@ -620,19 +693,23 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
     // an accepted step gained under 10 %: the Jacobian-free Newton takes
     // over (KrylovDirection) from the accepted Δ; should it stall as well,
     // the modal Newton.
-    const bool worse = s.change_m >= accepted_change;
-    const bool stuck = !modal && m > 0 &&
+    // Δ within the tolerance but the load not yet balanced (a one-solve
+    // evaluation): accepted, the next step mostly moves h_m.
+    const bool worse = !within && s.change_m >= accepted_change;
+    const bool stuck = !modal && m > 0 && !within &&
                        ((worse && halvings >= (krylov ? kKrylovHalvings : kDiagonalHalvings)) ||
                         (!worse && s.change_m > 0.9 * accepted_change));
     if (stuck && !krylov) {
       krylov = true;
-      if (worse) {  // back to the accepted Δ, evaluated again (accepted: it is the Krylov step's base)
+      // From the accepted Δ (this one when it gained), evaluated again with
+      // the radial balance: the Krylov step's base.
+      if (worse) {
         offset_ = base_offset_;
         h = accepted_h;
-        accepted_change = INFINITY;
-        halvings = 0;
-        continue;
-      }  // else this evaluation is accepted below and the Krylov step starts from it
+      }
+      accepted_change = INFINITY;
+      halvings = 0;
+      continue;
     } else if (stuck) {
       if (worse) offset_ = base_offset_;  // back to the accepted Δ
       modal = true;
@@ -643,7 +720,7 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
       h = accepted_h;
       continue;
     }
-    if (modal && s.change_m >= accepted_change && halvings >= kModalHalvings &&
+    if (modal && worse && halvings >= kModalHalvings &&
         probe_scale > kSmallestModalProbe) {
       // The modal step gives no descent: its Jacobian is poor. Back to the
       // accepted ζ, whose next evaluation is accepted and takes the
@@ -656,7 +733,7 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
       h = accepted_h;
       continue;
     }
-    if (s.change_m >= accepted_change && !retake_jacobian) {
+    if (worse && !retake_jacobian) {
       if (halvings < kMaxHalvings) {
         ++halvings;
         halved = true;
@@ -747,7 +824,8 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
       h = std::clamp(h + StepAlong(fraction), 0.5 * h, 2.0 * h);
       continue;
     }
-    NewtonDirection(stiffness, h);
+    NewtonDirection(stiffness, h,
+                    s.balance.loads.film_N_per_m + s.balance.loads.asperity_N_per_m - applied);
     // A step that moves no column's film by more than kLinearMove of itself
     // stays where the film's loads are close to linear in h: taken whole
     // (until the first halving of this crank step shows the Jacobian off).

@@ -44,6 +44,7 @@ struct StepState {
   double h_min_m;
   double h_before_m;  ///< h_m one step earlier (0 = none), for extrapolation
   std::vector<double> rho_h_kg_m2;  ///< ρh per node at this step (squeeze history)
+  double h_before2_m = 0.0;  ///< h_m two steps earlier (0 = none)
 };
 
 /// The converged h_m and pressures of the last three crank steps, newest
@@ -235,6 +236,14 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
       double guess = prev.h_min_m;
       if (prev.h_before_m > 0.0)
         guess = prev.h_min_m * std::clamp(prev.h_min_m / prev.h_before_m, 0.5, 2.0);
+      // The elastic ring: a quadratic in ln h_m from three steps (its
+      // coupling balances h_m along with Δ, ElasticCoupling::
+      // EvaluateOneSolve, and starts a third-order error from the root
+      // instead of second: about one film solve less per crank step).
+      if (elastic && prev.h_before2_m > 0.0) {
+        const double r1 = prev.h_min_m / prev.h_before_m, r2 = prev.h_before_m / prev.h_before2_m;
+        guess = prev.h_min_m * std::clamp(r1 * r1 / r2, 0.5, 2.0);  // ln h: 2(ln h0 − ln h1) − (ln h1 − ln h2)
+      }
       // LCP with Swift–Stieber: start from h_m and p extrapolated together
       // (StepHistory). The pressures then belong to that h_m, which tells
       // the solver's dp/dh_m predictor there is nothing to shift.
@@ -374,6 +383,7 @@ CycleResult SimulateCycle(const Problem& problem, const RunOptions& run) {
         around.film_load_N_per_m[k] = ws.column_load_N_per_m;
       }
 
+      prev.h_before2_m = prev.h_before_m;
       prev.h_before_m = prev.h_min_m;
       prev.h_min_m = bal.h_min_m;
       if (extrapolate || extrapolate_film) {

@@ -78,21 +78,28 @@ TEST(ElasticCycle, RoundBoreUniformLoadsGiveTheRigidRing) {
   const CycleResult a = SimulateCycle(rigid), b = SimulateCycle(elastic);
   ExpectPeriodicAndBalanced(b, elastic.cycle.load_tolerance);
   ASSERT_EQ(a.steps.size(), b.steps.size());
-  std::printf("round bore, no gap: FMEP elastic %.6f vs rigid %.6f Pa; %.2f coupling iterations per step\n",
-              b.summary.fmep_Pa, a.summary.fmep_Pa, b.summary.mean_coupling_iterations);
+  std::printf("round bore, no gap: FMEP elastic %.6f vs rigid %.6f Pa; %.2f coupling iterations per step, %.2f vs %.2f solves\n",
+              b.summary.fmep_Pa, a.summary.fmep_Pa, b.summary.mean_coupling_iterations, b.summary.mean_reynolds_solves, a.summary.mean_reynolds_solves);
   EXPECT_NEAR(b.summary.fmep_Pa, a.summary.fmep_Pa, 5e-3 * a.summary.fmep_Pa);
   double worst_h = 0.0, worst_f = 0.0;
   for (std::size_t k = 0; k < a.steps.size(); ++k) {
     const auto &x = a.steps[k], &y = b.steps[k];
     worst_h = std::max(worst_h, std::abs(y.h_min_m / x.h_min_m - 1.0));
     worst_f = std::max(worst_f, std::abs(y.friction_N - x.friction_N) / (std::abs(x.friction_N) + 1e-9));
-    EXPECT_LT(std::abs(y.ring_deflection_max_m), 1e-12) << x.crank_deg;
-    EXPECT_LT(std::abs(y.ring_deflection_min_m), 1e-12) << x.crank_deg;
+    // Round within what the coupling resolves: Δ converges to its
+    // tolerance (1 nm) and the film's loads to the solver's (the one-solve
+    // iteration leaves deflections of up to 0.3 nm; the balance's extra
+    // solves left under 1e-12 m).
+    EXPECT_LT(std::abs(y.ring_deflection_max_m), elastic.ring.structure.coupling_tolerance_m) << x.crank_deg;
+    EXPECT_LT(std::abs(y.ring_deflection_min_m), elastic.ring.structure.coupling_tolerance_m) << x.crank_deg;
   }
   std::printf("  worst step: h_m %.2e, friction %.2e relative\n", worst_h, worst_f);
   EXPECT_LT(worst_h, 5e-3);
   EXPECT_LT(worst_f, 5e-3);
-  EXPECT_LE(b.summary.max_coupling_iterations, 2);
+  // The coupling costs next to nothing: its iterations are the film
+  // solves of h_m's balance (ElasticCoupling::EvaluateOneSolve).
+  EXPECT_LE(b.summary.mean_reynolds_solves, 1.1 * a.summary.mean_reynolds_solves);
+  EXPECT_LE(b.summary.max_coupling_iterations, 4);
 }
 
 TEST(ElasticCycle, RoundBoreWithAGapStaysCloseToTheRigidRing) {
@@ -131,10 +138,10 @@ TEST_P(DistortedBore, ElasticRingConforms) {
   ExpectPeriodicAndBalanced(b, elastic.cycle.load_tolerance);
   const double var_rigid = MeanCircumferentialVariation(a), var_elastic = MeanCircumferentialVariation(b);
   std::printf("order-2 bore 2 um, motored (%s): film variation around the ring %.4f um elastic vs %.4f um rigid; "
-              "min film %.4f vs %.4f um; FMEP %.1f vs %.1f Pa; %.2f coupling iterations per step (max %d)\n",
+              "min film %.4f vs %.4f um; FMEP %.1f vs %.1f Pa; %.2f coupling iterations per step (max %d), %.2f solves\n",
               GetParam() == ring::RingIntegrator::kNewmark ? "newmark" : "quasi-static", var_elastic * 1e6,
               var_rigid * 1e6, CycleMinimumFilm(b) * 1e6, CycleMinimumFilm(a) * 1e6, b.summary.fmep_Pa,
-              a.summary.fmep_Pa, b.summary.mean_coupling_iterations, b.summary.max_coupling_iterations);
+              a.summary.fmep_Pa, b.summary.mean_coupling_iterations, b.summary.max_coupling_iterations, b.summary.mean_reynolds_solves);
   EXPECT_LT(var_elastic, 0.1 * var_rigid);
   EXPECT_GT(CycleMinimumFilm(b), 2.0 * CycleMinimumFilm(a));
   // Newton on Δ: a few balances per step, also for the quasi-static ring

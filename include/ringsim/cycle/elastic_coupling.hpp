@@ -113,13 +113,25 @@ class ElasticCoupling {
   /// Radial balance at Δ (offsets()), the ring's answer and the mismatch
   /// into `s`; false (s.message set) when the balance fails.
   bool Evaluate(ConjunctionCondition& c, double applied_N_per_m, double& h_m, ConjunctionWorkspace& ws,
-                CouplingSummary& s);
+                CouplingSummary& s, bool one_solve = false);
   /// Δ = bore − W ζ on every column, shifted to min 0 over the ring.
   void OffsetFromModes(const Eigen::VectorXd& zeta);
   /// The ζ whose W ζ (plus a constant) fits bore − Δ on the ring's columns.
   Eigen::VectorXd ModesFromOffset() const;
-  /// The Newton step from Δ (offsets()) into direction_, from base_offset_.
-  void NewtonDirection(const std::vector<double>& stiffness, double h_min_m);
+  /// The Newton step from Δ (offsets()) into direction_, from base_offset_;
+  /// with the film's load R above the applied one [N/m] (a one-solve
+  /// evaluation) also h_m's step to balance it.
+  void NewtonDirection(const std::vector<double>& stiffness, double h_min_m, double load_residual_N_per_m = 0.0);
+  /// The film at Δ (offsets()) and h_m solved once, without the radial
+  /// balance's iteration on h_m: its load residual is left to the coupling's
+  /// Newton step (NewtonDirection), which moves Δ and h_m together. False
+  /// (nothing recorded but the solves) when the solve fails or leaves a
+  /// residual above kOneSolveResidual, or h_m is at the balance's bounds:
+  /// the caller then runs the radial balance.
+  bool EvaluateOneSolve(const ConjunctionCondition& c, double applied_N_per_m, double& h_m, ConjunctionWorkspace& ws,
+                        CouplingSummary& s);
+  /// The step's compliance of in-plane entry j (static: 1/ω², 0 for a rigid-body mode).
+  double ModalCompliance(int j) const;
   /// The Newton step with the film's Jacobian exact in its action (GMRES
   /// on probed radial balances, preconditioned by DiagonalNewtonSolve), as
   /// NewtonDirection from the evaluated state in `ws` (left at a probe's
@@ -131,7 +143,7 @@ class ElasticCoupling {
   Eigen::VectorXd DiagonalNewtonSolve(const Eigen::VectorXd& k, const Eigen::VectorXd& residual) const;
   /// δ (ring's columns) → direction_, dh_direction_, relative_move_ and
   /// base_offset_ = Δ, within the trust region.
-  void SetDirection(const Eigen::VectorXd& delta, const Eigen::VectorXd& k, double h_min_m);
+  void SetDirection(const Eigen::VectorXd& delta, const Eigen::VectorXd& k, double h_min_m, double dh_load_m = 0.0);
   /// The ring's columns' stiffness k and mismatch Δ' − Δ.
   void RingColumns(const std::vector<double>& stiffness, Eigen::VectorXd& k, Eigen::VectorXd& mismatch) const;
   /// Δ = base_offset_ + fraction · direction_, shifted to min 0; returns
@@ -143,6 +155,9 @@ class ElasticCoupling {
   ring::ElasticRing ring_;
   ring::RingWorkspace rws_;
   bool started_ = false;       ///< a state has been committed
+  /// The film is Swift–Stieber by active set: the diagonal Newton may
+  /// evaluate with one film solve (EvaluateOneSolve).
+  bool one_solve_ = false;
   /// Accepted Δ of the last two committed steps [m]; the next StepInPlane
   /// starts from their linear extrapolation when extrapolate_ is set.
   std::vector<double> committed_offset_, previous_offset_;
@@ -157,6 +172,7 @@ class ElasticCoupling {
   /// Largest |δ_j| / (h_m + Δ_j) of direction_ over the ring's columns [-].
   double relative_move_ = 0.0;
   double dh_direction_ = 0.0;  ///< δh_m = −Σkδ/Σk of the linearised balance for direction_ [m]
+  double dh_load_ = 0.0;       ///< δh_m = n R/Σk that balances a one-solve evaluation's load residual R [m]
   Eigen::VectorXd q_r_, empty_;    ///< net radial load per neutral-axis length [N/m]
   Eigen::MatrixXd w_ring_;         ///< in-plane mode shapes w at the ring's columns
   Eigen::VectorXd length_ring_;    ///< ℓ at the ring's columns [m]
