@@ -81,10 +81,12 @@ constexpr int kModalHalvings = 4;
 // A one-solve evaluation (EvaluateOneSolve) whose load is off by more than
 // this fraction of the applied load is not used: the radial balance's own
 // iteration (bracket, step limits) takes over from that solve's Newton step
-// on h_m. 1e-2 took 13 % more solves per step on 4° steps
-// (ElasticStart.TwentyModesFiredCycleIsPeriodicAndBalanced) and 1e-4 lost
-// most of the gain at 0.5° (BM_CycleElastic2D).
-constexpr double kOneSolveResidual = 1e-3;
+// on h_m. Film solves per crank step with 1e-2 / 1e-3: 3.31 / 3.67 on
+// 100 × 90 × 20 at 0.5° (the balance alone: 4.26), 12.3 / 13.9 on 30 × 48
+// at 4° (ElasticStart.TwentyModesFiredCycleIsPeriodicAndBalanced; 14.1);
+// the motored quasi-static ring with relaxation ½ (Integrators/
+// DistortedBore) 5.7 / 4.5 (4.5).
+constexpr double kOneSolveResidual = 1e-2;
 
 // The Jacobian-free Newton step (KrylovDirection) that takes over from the
 // diagonal Newton when it stalls, before the modal Newton: GMRES to this
@@ -443,7 +445,7 @@ bool ElasticCoupling::EvaluateOneSolve(const ConjunctionCondition& c, double app
 bool ElasticCoupling::Evaluate(ConjunctionCondition& c, double applied, double& h, ConjunctionWorkspace& ws,
                                CouplingSummary& s, bool one_solve) {
   c.column_offset_m = offset_;
-  const bool one = one_solve && one_solve_ && EvaluateOneSolve(c, applied, h, ws, s);
+  const bool one = one_solve && EvaluateOneSolve(c, applied, h, ws, s);
   if (!one) s.balance = SolveRadialBalance(model_, c, applied, h, ws);
   s.reynolds_solves += s.balance.reynolds_solves;
   if (!one && !s.balance.converged) {
@@ -628,17 +630,27 @@ CouplingSummary ElasticCoupling::StepInPlane(ConjunctionCondition c, double appl
     ShiftToMinimumZero(ring_cols_, offset_);
   }
   const std::vector<double> entry_offset = offset_;
-  CouplingSummary s = StepInPlaneOnce(c, applied, h_guess_m, ws, /*trust=*/true);
+  CouplingSummary s = StepInPlaneOnce(c, applied, h_guess_m, ws, /*trust=*/true, /*one_solve=*/one_solve_);
+  if (s.converged) return s;
+  auto again = [&](bool trust, bool one_solve) {
+    offset_ = entry_offset;
+    CouplingSummary next = StepInPlaneOnce(c, applied, h_guess_m, ws, trust, one_solve);
+    next.iterations += s.iterations;
+    next.reynolds_solves += s.reynolds_solves;
+    s = next;
+  };
+  // The one-solve evaluations move h_m and Δ together; where that fails
+  // (Δ microns from its answer on a coarse film,
+  // Twist.FiredCycleWithOutOfPlaneModesIsPeriodicAndTwists) the step is
+  // done again with the radial balance at every evaluation.
+  if (one_solve_) again(/*trust=*/true, /*one_solve=*/false);
   if (s.converged || !(spec.coupling_relaxation < 1.0)) return s;
-  offset_ = entry_offset;
-  CouplingSummary relaxed = StepInPlaneOnce(c, applied, h_guess_m, ws, /*trust=*/false);
-  relaxed.iterations += s.iterations;
-  relaxed.reynolds_solves += s.reynolds_solves;
-  return relaxed;
+  again(/*trust=*/false, /*one_solve=*/false);
+  return s;
 }
 
 CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double applied, double h_guess_m,
-                                                 ConjunctionWorkspace& ws, bool trust) {
+                                                 ConjunctionWorkspace& ws, bool trust, bool one_solve) {
   const auto& spec = model_.problem().ring.structure;
   CouplingSummary s;
   std::vector<double> loads(offset_.size()), stiffness(offset_.size());
@@ -672,7 +684,7 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
     // The diagonal Newton's evaluations solve the film once (the load's
     // residual goes into its next step); the Krylov and modal Newtons'
     // take the radial balance, as their probes do.
-    if (!Evaluate(c, applied, h, ws, s, /*one_solve=*/!krylov && !modal)) return s;
+    if (!Evaluate(c, applied, h, ws, s, /*one_solve=*/one_solve && !krylov && !modal)) return s;
     const bool within = s.change_m <= spec.coupling_tolerance_m;
     if (within && s.balance.converged) {
       s.converged = true;

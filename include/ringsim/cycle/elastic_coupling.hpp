@@ -101,13 +101,17 @@ class ElasticCoupling {
 
  private:
   /// The in-plane coupling at the twist in c.column_twist_rad. When it
-  /// fails with full steps allowed (trusted relaxation), it runs once more
-  /// from the Δ it started at with coupling_relaxation throughout.
+  /// fails with one-solve evaluations it runs again from the Δ it started
+  /// at with the radial balance at every evaluation, and when that fails
+  /// with full steps allowed (trusted relaxation), once more with
+  /// coupling_relaxation throughout.
   CouplingSummary StepInPlane(ConjunctionCondition c, double applied_N_per_m, double h_guess_m,
                               ConjunctionWorkspace& ws);
-  /// One attempt; `trust`: the relaxation may go to the full step.
+  /// One attempt; `trust`: the relaxation may go to the full step;
+  /// `one_solve`: the diagonal Newton evaluates with one film solve
+  /// (EvaluateOneSolve), else with the radial balance.
   CouplingSummary StepInPlaneOnce(ConjunctionCondition c, double applied_N_per_m, double h_guess_m,
-                                  ConjunctionWorkspace& ws, bool trust);
+                                  ConjunctionWorkspace& ws, bool trust, bool one_solve);
   void NetLoads(const ConjunctionWorkspace& ws);
   void Deflect();
   /// Radial balance at Δ (offsets()), the ring's answer and the mismatch
