@@ -446,6 +446,7 @@ bool ElasticCoupling::Evaluate(ConjunctionCondition& c, double applied, double& 
                                CouplingSummary& s, bool one_solve) {
   c.column_offset_m = offset_;
   const bool one = one_solve && EvaluateOneSolve(c, applied, h, ws, s);
+  one_solve_evaluated_ = one;
   if (!one) s.balance = SolveRadialBalance(model_, c, applied, h, ws);
   s.reynolds_solves += s.balance.reynolds_solves;
   if (!one && !s.balance.converged) {
@@ -678,6 +679,8 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
   int halvings = 0;
   bool modal = false, krylov = false, retake_jacobian = false, halved = false;
   double probe_scale = kModalProbe;
+  std::vector<double> krylov_start_offset;
+  double krylov_start_h = h_guess_m;
   Eigen::VectorXd zeta_base, zeta_step, zeta;
   double h = h_guess_m;
   for (s.iterations = 1;; ++s.iterations) {
@@ -719,11 +722,22 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
         offset_ = base_offset_;
         h = accepted_h;
       }
+      krylov_start_offset = offset_;
+      krylov_start_h = h;
       accepted_change = INFINITY;
       halvings = 0;
       continue;
     } else if (stuck) {
       if (worse) offset_ = base_offset_;  // back to the accepted Δ
+      if (krylov) {
+        // The modal Newton starts where the Krylov step did: a Δ the Krylov
+        // updates moved is not always one the kept modes fit (more modes and
+        // residual shapes than film columns: robustness sweep seed 1,
+        // problem 123, whose modal Newton stalled at a mismatch of 123 nm
+        // from there).
+        offset_ = krylov_start_offset;
+        accepted_h = krylov_start_h;
+      }
       modal = true;
       accepted_change = INFINITY;
       halvings = 0;
@@ -836,8 +850,11 @@ CouplingSummary ElasticCoupling::StepInPlaneOnce(ConjunctionCondition c, double 
       h = std::clamp(h + StepAlong(fraction), 0.5 * h, 2.0 * h);
       continue;
     }
+    // (A balanced film's residual is within load_tolerance: no h_m step.)
     NewtonDirection(stiffness, h,
-                    s.balance.loads.film_N_per_m + s.balance.loads.asperity_N_per_m - applied);
+                    one_solve_evaluated_
+                        ? s.balance.loads.film_N_per_m + s.balance.loads.asperity_N_per_m - applied
+                        : 0.0);
     // A step that moves no column's film by more than kLinearMove of itself
     // stays where the film's loads are close to linear in h: taken whole
     // (until the first halving of this crank step shows the Jacobian off).

@@ -56,7 +56,9 @@ struct CrankStepResult {
   /// Elastic ring: extrema of its radial (outward) deflection w over the ring's columns [m]; 0 rigid.
   double ring_deflection_min_m = 0.0;
   double ring_deflection_max_m = 0.0;
-  /// Elastic ring: film ↔ ring iterations (radial balances) of this step; 0 rigid.
+  /// Elastic ring: film ↔ ring iterations of this step (each a radial
+  /// balance, or one film solve for a Swift–Stieber film,
+  /// ElasticCoupling::EvaluateOneSolve); 0 rigid.
   int coupling_iterations = 0;
   double balance_residual = 0.0;     ///< relative radial-balance residual [-]
   /// JFO: complementarity violation of an accepted stalled meniscus (0: none) [-]

@@ -12,7 +12,9 @@
 // column's Δ moves more than [ring.structure] coupling_tolerance_nm. Where
 // that Newton stalls (the film's coupling between columns matters: thin
 // films near firing TDC), GMRES preconditioned by it finds the exact Newton
-// step from a few probed balances (Jacobian-free Newton–Krylov).
+// step from a few probed balances (Jacobian-free Newton–Krylov). With a
+// Swift–Stieber film the diagonal Newton's evaluations solve the film once
+// and move h_m with Δ (EvaluateOneSolve) instead of balancing h_m first.
 #include <span>
 #include <string>
 #include <vector>
@@ -40,7 +42,7 @@ void ElasticRestingOilContent(const ConjunctionModel& model, double h_min_m, dou
 
 struct CouplingSummary {
   bool converged = false;
-  int iterations = 0;         ///< film ↔ ring iterations (radial balances) spent
+  int iterations = 0;         ///< film ↔ ring iterations spent (radial balances or one-solve evaluations)
   int reynolds_solves = 0;    ///< conjunction solves of all of them
   double change_m = 0.0;      ///< max |Δ_j change| of the last iteration [m]
   BalanceSummary balance;     ///< the radial balance at the accepted Δ
@@ -162,6 +164,7 @@ class ElasticCoupling {
   /// The film is Swift–Stieber by active set: the diagonal Newton may
   /// evaluate with one film solve (EvaluateOneSolve).
   bool one_solve_ = false;
+  bool one_solve_evaluated_ = false;  ///< the last Evaluate took one film solve
   /// Accepted Δ of the last two committed steps [m]; the next StepInPlane
   /// starts from their linear extrapolation when extrapolate_ is set.
   std::vector<double> committed_offset_, previous_offset_;
