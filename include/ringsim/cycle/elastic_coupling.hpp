@@ -117,7 +117,9 @@ class ElasticCoupling {
   void NetLoads(const ConjunctionWorkspace& ws);
   void Deflect();
   /// Radial balance at Δ (offsets()), the ring's answer and the mismatch
-  /// into `s`; false (s.message set) when the balance fails.
+  /// into `s`; false (s.message set) when the balance fails. With
+  /// `one_solve`, one film solve instead where EvaluateOneSolve applies
+  /// (s.balance.converged then tells whether the load is balanced).
   bool Evaluate(ConjunctionCondition& c, double applied_N_per_m, double& h_m, ConjunctionWorkspace& ws,
                 CouplingSummary& s, bool one_solve = false);
   /// Δ = bore − W ζ on every column, shifted to min 0 over the ring.
