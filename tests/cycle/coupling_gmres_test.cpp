@@ -11,6 +11,7 @@
 //      last good iterate.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <random>
 
 #include "cycle/coupling_gmres.hpp"
@@ -36,16 +37,19 @@ Eigen::VectorXd TestVector(int n, unsigned seed) {
   return b;
 }
 
+/// v ↦ a v, always available.
+std::function<bool(const Eigen::VectorXd&, Eigen::VectorXd&)> Product(const Eigen::MatrixXd& a) {
+  return [&a](const Eigen::VectorXd& v, Eigen::VectorXd& av) {
+    av = a * v;
+    return true;
+  };
+}
+
 TEST(CouplingGmres, SolvesNonsymmetricSystemAsLu) {
   const int n = 40;
   const Eigen::MatrixXd a = TestMatrix(n, 3);
   const Eigen::VectorXd b = TestVector(n, 4);
-  const GmresResult r = SolveGmres(
-      [&](const Eigen::VectorXd& v, Eigen::VectorXd& av) {
-        av = a * v;
-        return true;
-      },
-      b, 1e-12, n);
+  const GmresResult r = SolveGmres(Product(a), b, 1e-12, n);
   EXPECT_FALSE(r.failed);
   EXPECT_LE(r.relative_residual, 1e-12);
   EXPECT_LT(r.iterations, n);  // clustered spectrum: well before n products
@@ -59,12 +63,7 @@ TEST(CouplingGmres, IterateMinimisesResidualOverKrylovSpace) {
   const int n = 25, k = 4;
   const Eigen::MatrixXd a = TestMatrix(n, 7);
   const Eigen::VectorXd b = TestVector(n, 8);
-  const GmresResult r = SolveGmres(
-      [&](const Eigen::VectorXd& v, Eigen::VectorXd& av) {
-        av = a * v;
-        return true;
-      },
-      b, 1e-300, k);
+  const GmresResult r = SolveGmres(Product(a), b, 1e-300, k);
   ASSERT_EQ(r.iterations, k);
   Eigen::MatrixXd krylov(n, k);
   krylov.col(0) = b;
@@ -106,12 +105,7 @@ TEST(CouplingGmres, FailingOperatorKeepsLastGoodIterate) {
       b, 1e-12, n);
   EXPECT_TRUE(r.failed);
   EXPECT_EQ(r.iterations, 3);
-  const GmresResult three = SolveGmres(
-      [&](const Eigen::VectorXd& v, Eigen::VectorXd& av) {
-        av = a * v;
-        return true;
-      },
-      b, 1e-300, 3);
+  const GmresResult three = SolveGmres(Product(a), b, 1e-300, 3);
   EXPECT_LE((r.x - three.x).norm(), 1e-14 * three.x.norm());
   EXPECT_LT((b - a * r.x).norm(), b.norm());
 }
